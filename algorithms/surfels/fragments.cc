@@ -11,37 +11,45 @@ namespace {
 constexpr std::uint32_t kPending = std::numeric_limits<std::uint32_t>::max();
 
 // A core pixel has its whole (2r+1)^2 patch inside its segment. Runs of
-// equal labels along rows, then along columns of row-core pixels, give it
-// in O(N) whatever the patch size.
+// equal labels along rows give the row-core pixels (r equal labels on each
+// side); a pixel is core when r row-core pixels of its segment lie above and
+// below it. Both run counts are kept row by row (capped at r + 1), so the
+// whole count is O(N) in raster order whatever the patch size.
 std::vector<std::uint32_t> CountCorePixels(int w, int h,
                                            const std::vector<std::uint32_t>& seg,
                                            std::uint32_t num, int r) {
   const std::size_t n = seg.size();
-  std::vector<std::uint8_t> row_core(n, 0);
-  std::vector<int> run(std::max(w, h));
+  const int cap = std::min(r + 1, 255);
+  // up[i]: row-core pixels of seg[i] in the column ending at i (0 when i
+  // itself is not row-core), capped.
+  std::vector<std::uint8_t> up(n, 0);
+  std::vector<int> run(w);
   for (int v = 0; v < h; ++v) {
-    const std::uint32_t* s = seg.data() + static_cast<std::size_t>(v) * w;
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const std::uint32_t* s = seg.data() + row;
     for (int u = 0; u < w; ++u) run[u] = (u > 0 && s[u] == s[u - 1]) ? run[u - 1] + 1 : 1;
     int right = 0;
     for (int u = w - 1; u >= 0; --u) {
       right = (u + 1 < w && s[u] == s[u + 1]) ? right + 1 : 1;
-      row_core[static_cast<std::size_t>(v) * w + u] = s[u] != 0 && run[u] > r && right > r;
+      const bool row_core = s[u] != 0 && run[u] > r && right > r;
+      const std::size_t i = row + u;
+      const int above = (v > 0 && up[i - w] != 0 && seg[i - w] == s[u]) ? up[i - w] : 0;
+      up[i] = row_core ? static_cast<std::uint8_t>(std::min(above + 1, cap)) : 0;
     }
   }
   std::vector<std::uint32_t> core(num + 1, 0);
-  auto same = [&](std::size_t a, std::size_t b) {
-    return row_core[a] && row_core[b] && seg[a] == seg[b];
-  };
-  for (int u = 0; u < w; ++u) {
-    for (int v = 0; v < h; ++v) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      run[v] = row_core[i] ? ((v > 0 && same(i, i - w)) ? run[v - 1] + 1 : 1) : 0;
-    }
-    int down = 0;
-    for (int v = h - 1; v >= 0; --v) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      down = row_core[i] ? ((v + 1 < h && same(i, i + w)) ? down + 1 : 1) : 0;
-      if (run[v] > r && down > r) ++core[seg[i]];
+  std::vector<std::uint8_t> down(w, 0);  // the same count from below
+  for (int v = h - 1; v >= 0; --v) {
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = row + u;
+      if (up[i] == 0) {
+        down[u] = 0;
+        continue;
+      }
+      const bool same_below = v + 1 < h && down[u] != 0 && seg[i + w] == seg[i];
+      down[u] = static_cast<std::uint8_t>(std::min(same_below ? down[u] + 1 : 1, cap));
+      if (up[i] > r && down[u] > r) ++core[seg[i]];
     }
   }
   return core;
@@ -52,22 +60,11 @@ struct Means {
   std::vector<float> beta;
 };
 
-Means SurfelMeans(const PointFeatures& f, const std::vector<std::uint32_t>& lab,
-                  std::uint32_t k) {
-  Means m{std::vector<Eigen::Vector3f>(k + 1, Eigen::Vector3f::Zero()),
-          std::vector<float>(k + 1, 0.0f)};
-  std::vector<double> count(k + 1, 0.0);
-  for (std::size_t i = 0; i < lab.size(); ++i) {
-    const std::uint32_t l = lab[i];
-    if (l == 0 || l == kPending) continue;
-    m.lab[l] += f.lab[i];
-    m.beta[l] += f.beta_rad[i];
-    count[l] += 1.0;
+// Finishes the means from the sums the renumbering pass accumulated.
+void FinishMeans(const std::vector<double>& count, Means* m) {
+  for (std::size_t l = 1; l < count.size(); ++l) {
+    if (count[l] > 0) m->lab[l] /= count[l], m->beta[l] /= count[l];
   }
-  for (std::uint32_t l = 1; l <= k; ++l) {
-    if (count[l] > 0) m.lab[l] /= count[l], m.beta[l] /= count[l];
-  }
-  return m;
 }
 
 // The surfel of least zeta among the 3D-adjacent, already assigned
@@ -80,6 +77,9 @@ std::uint32_t BestNeighbour(const Frame& frame, const PointFeatures& f,
   const float z = frame.points[i].z();
   const float inv_lab = 1.0f / options.refinement.lab_scale;
   const float inv_beta = 1.0f / options.refinement.beta_scale_rad;
+  // The adjacency threshold for an edge and a diagonal neighbour.
+  const float t_edge = AdjacencyThresholdM(frame, options, z, 1.0f);
+  const float t_diag = AdjacencyThresholdM(frame, options, z, std::numbers::sqrt2_v<float>);
   float best_zeta = std::numeric_limits<float>::infinity();
   std::uint32_t best = 0;
   for (int dv = -1; dv <= 1; ++dv) {
@@ -89,8 +89,7 @@ std::uint32_t BestNeighbour(const Frame& frame, const PointFeatures& f,
       const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
       const std::uint32_t l = lab[j];
       if (l == 0 || l == kPending || l == best) continue;
-      const float d_px = (du != 0 && dv != 0) ? std::numbers::sqrt2_v<float> : 1.0f;
-      const float t = AdjacencyThresholdM(frame, options, z, d_px);
+      const float t = (du != 0 && dv != 0) ? t_diag : t_edge;
       if ((frame.points[i] - frame.points[j]).squaredNorm() > t * t) continue;
       const float zeta = ZetaSquared(f.lab[i], f.beta_rad[i], means.lab[l],
                                      means.beta[l], inv_lab, inv_beta);
@@ -169,6 +168,10 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
   std::vector<std::uint32_t> remap(num_segments + 1, 0);
   std::uint32_t k = 0;
   std::vector<std::uint32_t> lab(segments.size(), 0);
+  // The survivors' Lab and beta sums (raster order), for zeta's means.
+  Means means{std::vector<Eigen::Vector3f>(1, Eigen::Vector3f::Zero()),
+              std::vector<float>(1, 0.0f)};
+  std::vector<double> count(1, 0.0);
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const std::uint32_t s = segments[i];
     if (s == 0) continue;
@@ -176,8 +179,17 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
       lab[i] = kPending;
       continue;
     }
-    if (remap[s] == 0) remap[s] = ++k;
-    lab[i] = remap[s];
+    if (remap[s] == 0) {
+      remap[s] = ++k;
+      means.lab.emplace_back(Eigen::Vector3f::Zero());
+      means.beta.push_back(0.0f);
+      count.push_back(0.0);
+    }
+    const std::uint32_t l = remap[s];
+    lab[i] = l;
+    means.lab[l] += features.lab[i];
+    means.beta[l] += features.beta_rad[i];
+    count[l] += 1.0;
   }
   if (k == 0) {
     return FailedPreconditionError(
@@ -189,7 +201,7 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
                                    std::to_string(k) +
                                    " surfels, more than a label image holds");
   }
-  const Means means = SurfelMeans(features, lab, k);
+  FinishMeans(count, &means);
   GrowIntoFragments(frame, features, options, means, &lab);
   *surfels = LabelImage(w, h);
   for (std::size_t i = 0; i < lab.size(); ++i) {

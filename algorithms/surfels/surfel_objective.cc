@@ -10,9 +10,52 @@
 namespace sg {
 namespace {
 
-std::uint8_t Bin(float value, float lo, float hi, int num_bins) {
-  const int b = static_cast<int>((value - lo) / (hi - lo) * num_bins);
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// Bin of an angle in [lo, lo + span) with num_bins / span precomputed;
+// values at the top edge (and rounding beyond it) go to the last bin.
+inline std::uint8_t Bin(float value, float lo, float bins_per_rad, int num_bins) {
+  const int b = static_cast<int>((value - lo) * bins_per_rad);
   return static_cast<std::uint8_t>(std::clamp(b, 0, num_bins - 1));
+}
+
+// atan2 for the alpha bin: FastAtan2 with its sign and quadrant choices as
+// selects rather than branches (for a plane rho's sign is noise, so a branch
+// on it mispredicts half the time).
+inline float BranchlessAtan2(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  const float a = mx > 0.0f ? mn / mx : 0.0f, s = a * a;
+  float r = ((((-0.0134804f * s + 0.0574773f) * s - 0.1212390f) * s + 0.1956359f) * s -
+             0.3329946f) * s * a + 0.9999956f * a;
+  r = ay > ax ? 0.5f * kPi - r : r;
+  r = x < 0.0f ? kPi - r : r;
+  return std::copysign(r, y);
+}
+
+// The bins of Eq. 5 with the cross products of the VFH angle expanded:
+// with |n_k| = 1, w = n_k x (v_n x n_k) = v_n - (n_k . v_n) n_k, so
+// |w|^2 = |v_n|^2 - cos(psi)^2 and w . n_i = cos(phi) - cos(psi) tau.
+inline std::array<std::uint8_t, 3> BinsOf(const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                                          const Eigen::Vector3f& centroid,
+                                          const Eigen::Vector3f& surfel_normal,
+                                          int num_bins) {
+  const Eigen::Vector3f v = p - centroid;
+  const float d2 = v.squaredNorm();
+  // At the centroid itself v_n is undefined; a zero vector gives
+  // phi = psi = pi/2 and alpha = atan2(0, tau), the values of a point on
+  // the surfel's tangent plane.
+  const bool defined = d2 > 1e-18f;
+  const float inv_d = defined ? 1.0f / std::sqrt(d2) : 0.0f;
+  const float cos_phi = n.dot(v) * inv_d;
+  const float cos_psi = surfel_normal.dot(v) * inv_d;
+  const float tau = surfel_normal.dot(n);
+  const float w2 = (defined ? 1.0f : 0.0f) - cos_psi * cos_psi;
+  const float rho = w2 > 1e-18f ? (cos_phi - cos_psi * tau) / std::sqrt(w2) : 0.0f;
+  const float per_rad = static_cast<float>(num_bins) / kPi;
+  return {Bin(FastAcos(cos_phi), 0.0f, per_rad, num_bins),
+          Bin(FastAcos(cos_psi), 0.0f, per_rad, num_bins),
+          Bin(BranchlessAtan2(rho, tau), -kPi, 0.5f * per_rad, num_bins)};
 }
 
 }  // namespace
@@ -22,22 +65,7 @@ std::array<std::uint8_t, 3> PointBins(const Eigen::Vector3f& p,
                                       const Eigen::Vector3f& centroid,
                                       const Eigen::Vector3f& surfel_normal,
                                       int num_bins) {
-  constexpr float kPi = std::numbers::pi_v<float>;
-  Eigen::Vector3f v_n = p - centroid;
-  const float d = v_n.norm();
-  // At the centroid itself v_n is undefined; a zero vector gives
-  // phi = psi = pi/2 and alpha = atan2(0, tau), the values of a point on
-  // the surfel's tangent plane.
-  v_n = d > 1e-9f ? Eigen::Vector3f(v_n / d) : Eigen::Vector3f::Zero();
-  const float phi = FastAcos(n.dot(v_n));
-  const float psi = FastAcos(surfel_normal.dot(v_n));
-  Eigen::Vector3f w = surfel_normal.cross(v_n.cross(surfel_normal));
-  const float wn = w.norm();
-  const float rho = wn > 1e-9f ? w.dot(n) / wn : 0.0f;
-  const float tau = surfel_normal.dot(n);
-  const float alpha = FastAtan2(rho, tau);
-  return {Bin(phi, 0.0f, kPi, num_bins), Bin(psi, 0.0f, kPi, num_bins),
-          Bin(alpha, -kPi, kPi, num_bins)};
+  return BinsOf(p, n, centroid, surfel_normal, num_bins);
 }
 
 SurfelObjective::SurfelObjective(const Frame& frame, const NormalImage& normals,
@@ -58,24 +86,58 @@ SurfelObjective::SurfelObjective(const Frame& frame, const NormalImage& normals,
   sum_beta_.assign(k1, 0.0);
   reference_.assign(k1, Reference{});
   hist_.assign(k1, Histograms{std::vector<std::uint32_t>(3 * num_bins, 0), {0, 0, 0}});
-  // Sums first, so that every surfel's reference is its initial geometry.
-  for (std::size_t i = 0; i < labels_.size(); ++i) {
+  // Two raster passes over the contiguous per-pixel arrays: sums first, so
+  // that every surfel's reference is its initial geometry, then each point's
+  // bins against its surfel's reference (the members in raster order, as
+  // adding the points one by one would give them). Sums are taken per run
+  // of equal labels in registers, and sum_j H_j^2 from the finished bins.
+  const std::size_t n = labels_.size();
+  for (std::size_t i = 0; i < n;) {
     const Label k = labels_[i];
-    if (k == kUnlabeled) continue;
-    SG_CHECK(features.valid[i]) << "labelled pixel " << i << " has no normal";
-    slot_[i] = static_cast<std::uint32_t>(members_[k].size());
-    members_[k].push_back(static_cast<std::uint32_t>(i));
-    ++count_[k];
-    sum_p_[k] += frame.points[i].cast<double>();
-    sum_n_[k] += normals.normals[i].cast<double>();
-    sum_lab_[k] += features.lab[i].cast<double>();
-    sum_beta_[k] += features.beta_rad[i];
+    if (k == kUnlabeled) {
+      ++i;
+      continue;
+    }
+    Eigen::Vector3d sp = Eigen::Vector3d::Zero(), sn = sp, sl = sp;
+    double sb = 0.0;
+    std::size_t j = i;
+    for (; j < n && labels_[j] == k; ++j) {
+      SG_CHECK(features.valid[j]) << "labelled pixel " << j << " has no normal";
+      sp += frame.points[j].cast<double>();
+      sn += normals.normals[j].cast<double>();
+      sl += features.lab[j].cast<double>();
+      sb += features.beta_rad[j];
+    }
+    count_[k] += j - i;
+    sum_p_[k] += sp, sum_n_[k] += sn, sum_lab_[k] += sl, sum_beta_[k] += sb;
+    i = j;
   }
   for (std::size_t k = 1; k < k1; ++k) {
     if (count_[k] == 0) continue;
+    members_[k].reserve(count_[k]);
     reference_[k] = {LiveCentroid(static_cast<Label>(k)),
                      LiveMeanNormal(static_cast<Label>(k))};
-    RebuildHistograms(static_cast<Label>(k));
+  }
+  const int nb = num_bins_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Label k = labels_[i];
+    if (k == kUnlabeled) continue;
+    slot_[i] = static_cast<std::uint32_t>(members_[k].size());
+    members_[k].push_back(static_cast<std::uint32_t>(i));
+    const Reference& ref = reference_[k];
+    const std::array<std::uint8_t, 3> b =
+        BinsOf(frame.points[i], normals.normals[i], ref.centroid, ref.normal, nb);
+    point_bins_[i] = b;
+    std::uint32_t* bins = hist_[k].bins.data();
+    ++bins[b[0]], ++bins[nb + b[1]], ++bins[2 * nb + b[2]];
+  }
+  for (std::size_t k = 1; k < k1; ++k) {
+    Histograms& h = hist_[k];
+    for (int c = 0; c < 3; ++c) {
+      double sq = 0.0;
+      for (int j = 0; j < nb; ++j) sq += static_cast<double>(h.bins[c * nb + j]) * h.bins[c * nb + j];
+      h.sum_sq[c] = sq;
+    }
   }
   ResumCost();
 }
@@ -104,17 +166,20 @@ Eigen::Vector3f SurfelObjective::LiveMeanNormal(Label k) const {
   return (sum_n_[k] / norm).cast<float>();
 }
 
+inline void SurfelObjective::CountBins(const std::array<std::uint8_t, 3>& b, Histograms* h) const {
+  for (int c = 0; c < 3; ++c) {
+    std::uint32_t& bin = h->bins[c * num_bins_ + b[c]];
+    h->sum_sq[c] += 2.0 * bin + 1.0;  // (x + 1)^2 - x^2
+    ++bin;
+  }
+}
+
 void SurfelObjective::AddPoint(std::size_t i, Label k) {
   const Reference& ref = reference_[k];
   const std::array<std::uint8_t, 3> b =
-      PointBins(frame_.points[i], normals_.normals[i], ref.centroid, ref.normal, num_bins_);
+      BinsOf(frame_.points[i], normals_.normals[i], ref.centroid, ref.normal, num_bins_);
   point_bins_[i] = b;
-  Histograms& h = hist_[k];
-  for (int c = 0; c < 3; ++c) {
-    std::uint32_t& bin = h.bins[c * num_bins_ + b[c]];
-    h.sum_sq[c] += 2.0 * bin + 1.0;  // (x + 1)^2 - x^2
-    ++bin;
-  }
+  CountBins(b, &hist_[k]);
   slot_[i] = static_cast<std::uint32_t>(members_[k].size());
   members_[k].push_back(static_cast<std::uint32_t>(i));
   ++count_[k];
@@ -162,14 +227,10 @@ void SurfelObjective::RebuildHistograms(Label k) {
   h.sum_sq = {0, 0, 0};
   const Reference& ref = reference_[k];
   for (const std::uint32_t i : members_[k]) {
-    const std::array<std::uint8_t, 3> b = PointBins(
+    const std::array<std::uint8_t, 3> b = BinsOf(
         frame_.points[i], normals_.normals[i], ref.centroid, ref.normal, num_bins_);
     point_bins_[i] = b;
-    for (int c = 0; c < 3; ++c) {
-      std::uint32_t& bin = h.bins[c * num_bins_ + b[c]];
-      h.sum_sq[c] += 2.0 * bin + 1.0;
-      ++bin;
-    }
+    CountBins(b, &h);
   }
   cost_ += SurfelTerm(k);
 }

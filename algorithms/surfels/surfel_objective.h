@@ -84,6 +84,7 @@ class SurfelObjective {
     std::vector<std::uint32_t> bins;  // 3 * num_bins: Phi | Psi | Omega
     std::array<double, 3> sum_sq{0, 0, 0};
   };
+  void CountBins(const std::array<std::uint8_t, 3>& b, Histograms* h) const;
   void AddPoint(std::size_t i, Label k);
   void RemovePoint(std::size_t i, Label k);
   void RebuildHistograms(Label k);

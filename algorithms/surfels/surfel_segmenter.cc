@@ -1,5 +1,7 @@
 #include "algorithms/surfels/surfel_segmenter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "algorithms/surfels/fragments.h"
@@ -7,6 +9,20 @@
 #include "algorithms/surfels/two_pass_labeling.h"
 
 namespace sg {
+namespace {
+
+// Whether any pixel has a valid point (Frame::CountValid() > 0, stopping at
+// the first one instead of counting the frame).
+bool AnyValidPoint(const Frame& frame) {
+  return std::any_of(frame.points.begin(), frame.points.end(),
+                     [](const Eigen::Vector3f& p) { return std::isfinite(p.z()); });
+}
+bool AnyValidNormal(const NormalImage& normals) {
+  return std::any_of(normals.normals.begin(), normals.normals.end(),
+                     [](const Eigen::Vector3f& n) { return std::isfinite(n.x()); });
+}
+
+}  // namespace
 
 Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
                       SurfelStageOutput* out, const RefinementObserver& observer) {
@@ -25,7 +41,7 @@ Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
   if (!frame.intrinsics.IsValid()) {
     return InvalidArgumentError("surfels: frame '" + frame.id + "' has invalid intrinsics");
   }
-  if (frame.CountValid() == 0) {
+  if (!AnyValidPoint(frame)) {
     return FailedPreconditionError("surfels: frame '" + frame.id + "' has no valid point");
   }
   *out = SurfelStageOutput{};
@@ -33,7 +49,7 @@ Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
     ScopedStageTimer timer(&out->timings, "normals");
     SG_RETURN_IF_ERROR(EstimateOrganizedNormals(frame, options.normals, &out->normals));
   }
-  if (out->normals.CountValid() == 0) {
+  if (!AnyValidNormal(out->normals)) {
     return FailedPreconditionError("surfels: frame '" + frame.id +
                                    "' has no pixel with a valid normal");
   }
@@ -78,7 +94,8 @@ Status SurfelSegmenter::Segment(const Frame& frame, SegmentationResult* result) 
   std::snprintf(message, sizeof(message),
                 "surfels: %u two-pass segments, %d initial surfels, %zu surfels; "
                 "refinement %s: %d iterations (%d kept), C %.4f -> %.4f, %s%s",
-                out.two_pass_segments, out.initial_labels.CountSegments(),
+                // AbsorbFragments numbers its surfels 1..K, each present.
+                out.two_pass_segments, static_cast<int>(out.initial_labels.MaxLabel()),
                 result->surfels.size(), out.refinement.refiner.c_str(),
                 out.refinement.iterations, out.refinement.accepted,
                 out.refinement.initial_cost, out.refinement.final_cost,
