@@ -81,28 +81,76 @@ Label BestLabel(const RefinementInput& in, const SurfelObjective& objective,
   return best;
 }
 
+// The boundary points of `labels` in raster order (one pass over the frame).
+std::vector<std::uint32_t> FindBoundary(const LabelImage& labels) {
+  std::vector<std::uint32_t> boundary;
+  const int w = labels.width(), h = labels.height();
+  const Label* data = labels.data().data();
+  for (int v = 0; v < h; ++v) {
+    const Label* row = data + static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const Label l = row[u];
+      if (l == kUnlabeled) continue;
+      // Interior pixels with four equal neighbours are the common case.
+      if (u > 0 && u + 1 < w && v > 0 && v + 1 < h && row[u - 1] == l && row[u + 1] == l &&
+          row[u - w] == l && row[u + w] == l) {
+        continue;
+      }
+      if (IsBoundary(labels, u, v, l)) {
+        boundary.push_back(static_cast<std::uint32_t>(row - data + u));
+      }
+    }
+  }
+  return boundary;
+}
+
+// After moves: only the moved points and their 4-neighbours can have
+// changed whether they are boundary points, so the list is updated from
+// them (raster order kept, so Metropolis draws its numbers in the same
+// order as a full scan would).
+void UpdateBoundary(const LabelImage& labels, const std::vector<Proposal>& moves,
+                    std::vector<std::uint32_t>* boundary) {
+  if (moves.empty()) return;
+  const int w = labels.width(), h = labels.height();
+  std::vector<std::uint32_t> cand = *boundary;
+  for (const Proposal& m : moves) {
+    const int u = static_cast<int>(m.pixel % w), v = static_cast<int>(m.pixel / w);
+    cand.push_back(m.pixel);
+    if (u > 0) cand.push_back(m.pixel - 1);
+    if (u + 1 < w) cand.push_back(m.pixel + 1);
+    if (v > 0) cand.push_back(m.pixel - w);
+    if (v + 1 < h) cand.push_back(m.pixel + w);
+  }
+  std::sort(cand.begin(), cand.end());
+  cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  boundary->clear();
+  for (const std::uint32_t i : cand) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    const Label l = labels[i];
+    if (l != kUnlabeled && IsBoundary(labels, u, v, l)) boundary->push_back(i);
+  }
+}
+
 std::vector<Proposal> Propose(const RefinementInput& in,
-                              const SurfelObjective& objective, bool random_subset,
-                              std::mt19937_64* rng, std::size_t* examined) {
+                              const SurfelObjective& objective,
+                              const std::vector<std::uint32_t>& boundary,
+                              bool random_subset, std::mt19937_64* rng,
+                              std::size_t* examined) {
   const LabelImage& labels = objective.labels();
-  const int w = labels.width(), h = labels.height(), r = in.options->sigma_px / 2;
+  const int w = labels.width(), r = in.options->sigma_px / 2;
   std::vector<float> patch_px;
   for (int dv = -r; dv <= r; ++dv)
     for (int du = -r; du <= r; ++du) patch_px.push_back(std::hypot(du, dv));
   const double fraction = in.options->refinement.proposal_fraction;
   std::vector<Proposal> proposals;
   *examined = 0;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const Label l = labels.at(u, v);
-      if (l == kUnlabeled || !IsBoundary(labels, u, v, l)) continue;
-      if (random_subset && Uniform(rng) >= fraction) continue;
-      ++*examined;
-      const Label best = BestLabel(in, objective, patch_px, u, v, l);
-      if (best != l) {
-        proposals.push_back({static_cast<std::uint32_t>(labels.Index(u, v)), l, best});
-      }
-    }
+  for (const std::uint32_t i : boundary) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    const Label l = labels[i];
+    if (random_subset && Uniform(rng) >= fraction) continue;
+    ++*examined;
+    const Label best = BestLabel(in, objective, patch_px, u, v, l);
+    if (best != l) proposals.push_back({i, l, best});
   }
   return proposals;
 }
@@ -139,6 +187,7 @@ std::vector<Proposal> Apply(std::vector<Proposal> proposals, bool pairwise_block
 // One iteration: propose S_new, apply it, judge it, undo it if rejected.
 RefinementIteration RunIteration(const RefinementInput& in, int t, double temperature,
                                  std::mt19937_64* rng, std::vector<std::uint8_t>* touched_mark,
+                                 std::vector<std::uint32_t>* boundary,
                                  SurfelObjective* objective) {
   const RefinementOptions& opt = in.options->refinement;
   const bool metropolis = opt.acceptance == AcceptanceRule::kMetropolis;
@@ -148,7 +197,7 @@ RefinementIteration RunIteration(const RefinementInput& in, int t, double temper
   it.temperature = metropolis ? temperature : 0.0;
   const double c_old = objective->cost();
   const std::vector<Proposal> proposals =
-      Apply(Propose(in, *objective, metropolis, rng, &it.boundary_points),
+      Apply(Propose(in, *objective, *boundary, metropolis, rng, &it.boundary_points),
             opt.pairwise_blocks, objective);
   it.moved_points = proposals.size();
   std::vector<Label> touched;
@@ -168,6 +217,8 @@ RefinementIteration RunIteration(const RefinementInput& in, int t, double temper
     for (auto m = proposals.rbegin(); m != proposals.rend(); ++m) objective->Move(m->pixel, m->from);
     objective->RestoreReferences(old_refs);
     objective->ResumCost();
+  } else {
+    UpdateBoundary(objective->labels(), proposals, boundary);
   }
   it.cost = objective->cost();
   it.labels = &objective->labels();
@@ -202,10 +253,11 @@ Status AnnealingRefiner::Refine(const RefinementInput& in, LabelImage* labels,
   summary->termination = "reached max_iterations";
   std::mt19937_64 rng(opt.seed);
   std::vector<std::uint8_t> touched_mark(objective.num_surfels() + 1, 0);
+  std::vector<std::uint32_t> boundary = FindBoundary(objective.labels());
   double temperature = opt.initial_temperature;
   for (int t = 1; t <= opt.max_iterations; ++t) {
     const RefinementIteration it =
-        RunIteration(in, t, temperature, &rng, &touched_mark, &objective);
+        RunIteration(in, t, temperature, &rng, &touched_mark, &boundary, &objective);
     summary->iterations = t;
     summary->accepted += it.accepted ? 1 : 0;
     summary->cost_history.push_back(it.cost);

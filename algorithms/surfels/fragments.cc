@@ -10,46 +10,38 @@ namespace {
 
 constexpr std::uint32_t kPending = std::numeric_limits<std::uint32_t>::max();
 
-// A core pixel has its whole (2r+1)^2 patch inside its segment. Runs of
-// equal labels along rows give the row-core pixels (r equal labels on each
-// side); a pixel is core when r row-core pixels of its segment lie above and
-// below it. Both run counts are kept row by row (capped at r + 1), so the
-// whole count is O(N) in raster order whatever the patch size.
+// A core pixel has its whole (2r+1)^2 patch inside its segment: it is
+// row-core (r equal labels on either side in its row) and so are the r
+// pixels above and below it, all of its segment. Row by row, up[u] counts
+// the row-core pixels of one segment in column u ending at the current row
+// (capped at 2r+1); when it reaches 2r+1, the pixel r rows up is core. One
+// raster pass, O(N) whatever the patch size, and only two rows of state.
 std::vector<std::uint32_t> CountCorePixels(int w, int h,
                                            const std::vector<std::uint32_t>& seg,
                                            std::uint32_t num, int r) {
-  const std::size_t n = seg.size();
-  const int cap = std::min(r + 1, 255);
-  // up[i]: row-core pixels of seg[i] in the column ending at i (0 when i
-  // itself is not row-core), capped.
-  std::vector<std::uint8_t> up(n, 0);
-  std::vector<int> run(w);
-  for (int v = 0; v < h; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    const std::uint32_t* s = seg.data() + row;
-    for (int u = 0; u < w; ++u) run[u] = (u > 0 && s[u] == s[u - 1]) ? run[u - 1] + 1 : 1;
-    int right = 0;
-    for (int u = w - 1; u >= 0; --u) {
-      right = (u + 1 < w && s[u] == s[u + 1]) ? right + 1 : 1;
-      const bool row_core = s[u] != 0 && run[u] > r && right > r;
-      const std::size_t i = row + u;
-      const int above = (v > 0 && up[i - w] != 0 && seg[i - w] == s[u]) ? up[i - w] : 0;
-      up[i] = row_core ? static_cast<std::uint8_t>(std::min(above + 1, cap)) : 0;
-    }
-  }
+  const int full = 2 * r + 1;
   std::vector<std::uint32_t> core(num + 1, 0);
-  std::vector<std::uint8_t> down(w, 0);  // the same count from below
-  for (int v = h - 1; v >= 0; --v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
+  std::vector<std::uint8_t> up(w, 0), row_core(w, 0);
+  for (int v = 0; v < h; ++v) {
+    const std::uint32_t* s = seg.data() + static_cast<std::size_t>(v) * w;
+    const std::uint32_t* above = v > 0 ? s - w : nullptr;
+    for (int u = 0; u < w;) {
+      int end = u + 1;
+      while (end < w && s[end] == s[u]) ++end;
+      std::fill(row_core.begin() + u, row_core.begin() + end, 0);
+      if (s[u] != 0 && end - u > 2 * r) {
+        std::fill(row_core.begin() + u + r, row_core.begin() + end - r, 1);
+      }
+      u = end;
+    }
     for (int u = 0; u < w; ++u) {
-      const std::size_t i = row + u;
-      if (up[i] == 0) {
-        down[u] = 0;
+      if (!row_core[u]) {
+        up[u] = 0;
         continue;
       }
-      const bool same_below = v + 1 < h && down[u] != 0 && seg[i + w] == seg[i];
-      down[u] = static_cast<std::uint8_t>(std::min(same_below ? down[u] + 1 : 1, cap));
-      if (up[i] > r && down[u] > r) ++core[seg[i]];
+      const int run = (above != nullptr && up[u] != 0 && above[u] == s[u]) ? up[u] : 0;
+      up[u] = static_cast<std::uint8_t>(std::min(run + 1, full));
+      if (up[u] == full) ++core[s[u]];
     }
   }
   return core;
@@ -60,11 +52,18 @@ struct Means {
   std::vector<float> beta;
 };
 
-// Finishes the means from the sums the renumbering pass accumulated.
-void FinishMeans(const std::vector<double>& count, Means* m) {
+// The means from the sums the renumbering pass accumulated.
+Means FinishMeans(const std::vector<Eigen::Vector3d>& sum_lab,
+                  const std::vector<double>& sum_beta, const std::vector<double>& count) {
+  Means m{std::vector<Eigen::Vector3f>(count.size(), Eigen::Vector3f::Zero()),
+          std::vector<float>(count.size(), 0.0f)};
   for (std::size_t l = 1; l < count.size(); ++l) {
-    if (count[l] > 0) m->lab[l] /= count[l], m->beta[l] /= count[l];
+    if (count[l] > 0) {
+      m.lab[l] = (sum_lab[l] / count[l]).cast<float>();
+      m.beta[l] = static_cast<float>(sum_beta[l] / count[l]);
+    }
   }
+  return m;
 }
 
 // The surfel of least zeta among the 3D-adjacent, already assigned
@@ -168,28 +167,37 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
   std::vector<std::uint32_t> remap(num_segments + 1, 0);
   std::uint32_t k = 0;
   std::vector<std::uint32_t> lab(segments.size(), 0);
-  // The survivors' Lab and beta sums (raster order), for zeta's means.
-  Means means{std::vector<Eigen::Vector3f>(1, Eigen::Vector3f::Zero()),
-              std::vector<float>(1, 0.0f)};
-  std::vector<double> count(1, 0.0);
-  for (std::size_t i = 0; i < segments.size(); ++i) {
+  // The survivors' Lab and beta sums for zeta's means, per run of equal
+  // segment labels (no store-to-load chain per pixel).
+  std::vector<Eigen::Vector3d> sum_lab(1, Eigen::Vector3d::Zero());
+  std::vector<double> sum_beta(1, 0.0), count(1, 0.0);
+  const std::size_t n = segments.size();
+  for (std::size_t i = 0; i < n;) {
     const std::uint32_t s = segments[i];
-    if (s == 0) continue;
-    if (core[s] < static_cast<std::uint32_t>(options.min_surfel_core_px)) {
-      lab[i] = kPending;
+    std::size_t end = i + 1;
+    while (end < n && segments[end] == s) ++end;
+    if (s == 0 || core[s] < static_cast<std::uint32_t>(options.min_surfel_core_px)) {
+      if (s != 0) std::fill(lab.begin() + i, lab.begin() + end, kPending);
+      i = end;
       continue;
     }
     if (remap[s] == 0) {
       remap[s] = ++k;
-      means.lab.emplace_back(Eigen::Vector3f::Zero());
-      means.beta.push_back(0.0f);
+      sum_lab.emplace_back(Eigen::Vector3d::Zero());
+      sum_beta.push_back(0.0);
       count.push_back(0.0);
     }
     const std::uint32_t l = remap[s];
-    lab[i] = l;
-    means.lab[l] += features.lab[i];
-    means.beta[l] += features.beta_rad[i];
-    count[l] += 1.0;
+    Eigen::Vector3d run_lab = Eigen::Vector3d::Zero();
+    double run_beta = 0.0;
+    count[l] += static_cast<double>(end - i);
+    for (; i < end; ++i) {
+      lab[i] = l;
+      run_lab += features.lab[i].cast<double>();
+      run_beta += features.beta_rad[i];
+    }
+    sum_lab[l] += run_lab;
+    sum_beta[l] += run_beta;
   }
   if (k == 0) {
     return FailedPreconditionError(
@@ -201,7 +209,7 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
                                    std::to_string(k) +
                                    " surfels, more than a label image holds");
   }
-  FinishMeans(count, &means);
+  const Means means = FinishMeans(sum_lab, sum_beta, count);
   GrowIntoFragments(frame, features, options, means, &lab);
   *surfels = LabelImage(w, h);
   for (std::size_t i = 0; i < lab.size(); ++i) {

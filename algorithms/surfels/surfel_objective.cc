@@ -25,7 +25,7 @@ inline std::uint8_t Bin(float value, float lo, float bins_per_rad, int num_bins)
 inline float BranchlessAtan2(float y, float x) {
   const float ax = std::fabs(x), ay = std::fabs(y);
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
-  const float a = mx > 0.0f ? mn / mx : 0.0f, s = a * a;
+  const float a = mn / std::max(mx, 1e-30f), s = a * a;  // 0 when both are 0
   float r = ((((-0.0134804f * s + 0.0574773f) * s - 0.1212390f) * s + 0.1956359f) * s -
              0.3329946f) * s * a + 0.9999956f * a;
   r = ay > ax ? 0.5f * kPi - r : r;
@@ -56,6 +56,43 @@ inline std::array<std::uint8_t, 3> BinsOf(const Eigen::Vector3f& p, const Eigen:
   return {Bin(FastAcos(cos_phi), 0.0f, per_rad, num_bins),
           Bin(FastAcos(cos_psi), 0.0f, per_rad, num_bins),
           Bin(BranchlessAtan2(rho, tau), -kPi, 0.5f * per_rad, num_bins)};
+}
+
+// BinsOf for the n <= kRunChunk points of one run of a surfel (one
+// reference): deinterleaved into SoA first, then every point in one loop
+// the compiler vectorises (every select has both sides safe to evaluate).
+// The same arithmetic as BinsOf.
+constexpr int kRunChunk = 256;
+
+void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
+             const Eigen::Vector3f& c, const Eigen::Vector3f& nk, int num_bins,
+             std::int32_t* __restrict out) {
+  alignas(16) float vx[kRunChunk], vy[kRunChunk], vz[kRunChunk];
+  alignas(16) float nx[kRunChunk], ny[kRunChunk], nz[kRunChunk];
+  for (int j = 0; j < n; ++j) {
+    vx[j] = p[j].x() - c.x(), vy[j] = p[j].y() - c.y(), vz[j] = p[j].z() - c.z();
+    nx[j] = nrm[j].x(), ny[j] = nrm[j].y(), nz[j] = nrm[j].z();
+  }
+  const float kx = nk.x(), ky = nk.y(), kz = nk.z();
+  const float per_rad = static_cast<float>(num_bins) / kPi, half = 0.5f * per_rad;
+  const int top = num_bins - 1;
+  for (int j = 0; j < n; ++j) {
+    const float d2 = vx[j] * vx[j] + vy[j] * vy[j] + vz[j] * vz[j];
+    const float defined = d2 > 1e-18f ? 1.0f : 0.0f;
+    const float inv_d = defined / std::sqrt(std::max(d2, 1e-18f));
+    const float cos_phi = (nx[j] * vx[j] + ny[j] * vy[j] + nz[j] * vz[j]) * inv_d;
+    const float cos_psi = (kx * vx[j] + ky * vy[j] + kz * vz[j]) * inv_d;
+    const float tau = kx * nx[j] + ky * ny[j] + kz * nz[j];
+    const float w2 = defined - cos_psi * cos_psi;
+    const float has_w = w2 > 1e-18f ? 1.0f : 0.0f;
+    const float rho = has_w * (cos_phi - cos_psi * tau) / std::sqrt(std::max(w2, 1e-18f));
+    const int bp = static_cast<int>(FastAcos(cos_phi) * per_rad);
+    const int bs = static_cast<int>(FastAcos(cos_psi) * per_rad);
+    const int ba = static_cast<int>((BranchlessAtan2(rho, tau) + kPi) * half);
+    out[j] = std::min(std::max(bp, 0), top);
+    out[kRunChunk + j] = std::min(std::max(bs, 0), top);
+    out[2 * kRunChunk + j] = std::min(std::max(ba, 0), top);
+  }
 }
 
 }  // namespace
@@ -119,17 +156,34 @@ SurfelObjective::SurfelObjective(const Frame& frame, const NormalImage& normals,
                      LiveMeanNormal(static_cast<Label>(k))};
   }
   const int nb = num_bins_;
-  for (std::size_t i = 0; i < n; ++i) {
+  const int w = labels_.width();
+  std::vector<std::int32_t> b(3 * kRunChunk);
+  for (std::size_t i = 0; i < n;) {
+    // A run of equal labels within one row (at most kRunChunk points): one
+    // reference, one kernel call.
     const Label k = labels_[i];
-    if (k == kUnlabeled) continue;
-    slot_[i] = static_cast<std::uint32_t>(members_[k].size());
-    members_[k].push_back(static_cast<std::uint32_t>(i));
-    const Reference& ref = reference_[k];
-    const std::array<std::uint8_t, 3> b =
-        BinsOf(frame.points[i], normals.normals[i], ref.centroid, ref.normal, nb);
-    point_bins_[i] = b;
-    std::uint32_t* bins = hist_[k].bins.data();
-    ++bins[b[0]], ++bins[nb + b[1]], ++bins[2 * nb + b[2]];
+    const std::size_t row_end = (i / w + 1) * static_cast<std::size_t>(w);
+    const std::size_t limit = std::min(row_end, i + kRunChunk);
+    std::size_t end = i + 1;
+    while (end < limit && labels_[end] == k) ++end;
+    if (k != kUnlabeled) {
+      const int len = static_cast<int>(end - i);
+      RunBins(&frame.points[i], &normals.normals[i], len, reference_[k].centroid,
+              reference_[k].normal, nb, b.data());
+      std::uint32_t* bins = hist_[k].bins.data();
+      std::vector<std::uint32_t>& members = members_[k];
+      for (int j = 0; j < len; ++j) {
+        const std::size_t pix = i + j;
+        const std::array<std::uint8_t, 3> pb = {static_cast<std::uint8_t>(b[j]),
+                                                static_cast<std::uint8_t>(b[kRunChunk + j]),
+                                                static_cast<std::uint8_t>(b[2 * kRunChunk + j])};
+        slot_[pix] = static_cast<std::uint32_t>(members.size());
+        members.push_back(static_cast<std::uint32_t>(pix));
+        point_bins_[pix] = pb;
+        ++bins[pb[0]], ++bins[nb + pb[1]], ++bins[2 * nb + pb[2]];
+      }
+    }
+    i = end;
   }
   for (std::size_t k = 1; k < k1; ++k) {
     Histograms& h = hist_[k];
