@@ -11,30 +11,58 @@ namespace sg {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr int kMaxHalfWindowPx = 50;  // bound of NormalOptions::max_half_window_px
 
 // Zeroth, first and second moments of the valid points of a region. Sums are
 // double: over a 640x480 frame, float loses the millimetre differences the
-// covariance of a small window depends on. Stored as an array so the
-// per-channel loops below compile to packed (2-wide SSE2) double arithmetic.
-enum Channel { kN, kX, kY, kZ, kXX, kXY, kXZ, kYY, kYZ, kZZ, kChannels };
+// covariance of a small window depends on (the integral of x^2 reaches
+// ~1e3 m^2 while a window's scatter is ~1e-6 m^2).
+// Channels N, X, Y, Z | XX, XY, XZ, YY | YZ, ZZ as 4-, 4- and 2-wide
+// vectors: one AVX2 op each in the AVX2 clones (two SSE2 ops otherwise).
+// Per channel the operations and their order are those of a scalar loop, so
+// every clone gives the same bits. The vector types are 8-byte aligned so
+// Moments packs to 80 bytes.
+typedef double Double4 __attribute__((vector_size(32), aligned(8)));
+typedef double Double2 __attribute__((vector_size(16), aligned(8)));
 struct Moments {
-  double v[kChannels];
+  Double4 first;   // N, X, Y, Z
+  Double4 second;  // XX, XY, XZ, YY
+  Double2 third;   // YZ, ZZ
 };
-static_assert(kChannels % 2 == 0);
-typedef double Double2 __attribute__((vector_size(16)));
-inline Double2 Load2(const double* p) {
-  Double2 r;
-  std::memcpy(&r, p, sizeof(r));
-  return r;
+static_assert(sizeof(Moments) == 10 * sizeof(double));
+
+// Integral row r (sums over pixel rows < r, columns < c at index c) from
+// pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
+// Beside the moments, an integral of the depth-discontinuity mask tells
+// whether a window holds an edge pixel. An invalid point adds zeros.
+__attribute__((target_clones("avx2", "default"))) void BuildIntegralRow(
+    int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
+    const Moments* __restrict above, Moments* __restrict cur,
+    const std::int32_t* __restrict edge_above, std::int32_t* __restrict edge_cur) {
+  cur[0] = Moments{}, edge_cur[0] = 0;
+  Double4 r0 = {}, r1 = {};
+  Double2 r2 = {};
+  std::int32_t edge_row = 0;
+  for (int u = 0; u < w; ++u) {
+    const Eigen::Vector3f& q = p[u];
+    const bool valid = std::isfinite(q.z());
+    const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
+    r0 += Double4{valid ? 1.0 : 0.0, x, y, z};
+    r1 += Double4{x * x, x * y, x * z, y * y};
+    r2 += Double2{y * z, z * z};
+    cur[u + 1].first = r0 + above[u + 1].first;
+    cur[u + 1].second = r1 + above[u + 1].second;
+    cur[u + 1].third = r2 + above[u + 1].third;
+    edge_row += e[u];
+    edge_cur[u + 1] = edge_row + edge_above[u + 1];
+  }
 }
 
-// Rows of the integral images (row r = sums over pixel rows < r), kept in a
-// ring of 2 * max_half + 2 rows: a window of output row v needs integral rows
+// The integral rows (see BuildIntegralRow) kept in a ring of
+// 2 * max_half + 2 rows: the windows of output row v need integral rows
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
-// full 25 MB integral image of ten double channels. Beside the moments, an
-// integral of the depth-discontinuity mask tells whether a window holds an
-// edge pixel (the windows are shrunk until none does).
+// full 25 MB integral image of ten double channels.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, const std::uint8_t* edge, int max_half)
@@ -52,62 +80,19 @@ class IntegralRows {
 
   // Builds integral rows up to `row` (inclusive, <= height).
   void BuildUpTo(int row) {
-    for (; built_ < row; ++built_) BuildRow(built_ + 1);
-  }
-
-  // Sums over the inclusive pixel rectangle [u0, u1] x [v0, v1]; integral
-  // rows v0 and v1 + 1 must be in the ring.
-  Moments BoxSum(int u0, int v0, int u1, int v1) const {
-    const Moments* top = moments_ + Offset(v0);
-    const Moments* bottom = moments_ + Offset(v1 + 1);
-    const double *a = top[u0].v, *b = top[u1 + 1].v, *c = bottom[u0].v, *d = bottom[u1 + 1].v;
-    // Two channels per SSE2 instruction (GCC leaves the scalar loop as it
-    // is); the same operations in the same order, so the same bits.
-    Moments m;
-    for (int k = 0; k < kChannels; k += 2) {
-      const Double2 r = ((Load2(d + k) - Load2(b + k)) - Load2(c + k)) + Load2(a + k);
-      std::memcpy(m.v + k, &r, sizeof(r));
+    for (; built_ < row; ++built_) {
+      const int r = built_ + 1;
+      const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
+      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, edge_ + pixel0,
+                       MomentRow(r - 1), MomentRow(r), EdgeRow(r - 1), EdgeRow(r));
     }
-    return m;
   }
-  bool HasEdge(int u0, int v0, int u1, int v1) const {
-    const std::int32_t* top = edges_ + Offset(v0);
-    const std::int32_t* bottom = edges_ + Offset(v1 + 1);
-    return bottom[u1 + 1] - bottom[u0] - top[u1 + 1] + top[u0] != 0;
-  }
+  // Integral row r (must be in the ring).
+  Moments* MomentRow(int r) const { return moments_ + Offset(r); }
+  std::int32_t* EdgeRow(int r) const { return edges_ + Offset(r); }
 
  private:
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
-
-  // Integral row r from pixel row r - 1 and integral row r - 1.
-  void BuildRow(int r) {
-    const int w = frame_.width;
-    const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * w;
-    const Eigen::Vector3f* p = frame_.points.data() + pixel0;
-    const std::uint8_t* e = edge_ + pixel0;
-    const Moments* above = moments_ + Offset(r - 1) + 1;
-    Moments* cur = moments_ + Offset(r) + 1;
-    const std::int32_t* edge_above = edges_ + Offset(r - 1) + 1;
-    std::int32_t* edge_cur = edges_ + Offset(r) + 1;
-    cur[-1] = Moments{}, edge_cur[-1] = 0;
-    Moments row{};
-    std::int32_t edge_row = 0;
-    for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3f& q = p[u];
-      // An invalid point adds zeros (exactly what skipping it did).
-      const bool valid = std::isfinite(q.z());
-      const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0,
-                   z = valid ? q.z() : 0.0;
-      const double add[kChannels] = {valid ? 1.0 : 0.0, x, y, z, x * x,
-                                     x * y, x * z, y * y, y * z, z * z};
-      for (int k = 0; k < kChannels; ++k) {
-        row.v[k] += add[k];
-        cur[u].v[k] = row.v[k] + above[u].v[k];
-      }
-      edge_row += e[u];
-      edge_cur[u] = edge_row + edge_above[u];
-    }
-  }
 
   const Frame& frame_;
   const std::uint8_t* edge_;
@@ -117,43 +102,142 @@ class IntegralRows {
   int built_ = 0;
 };
 
-// Normal (smallest-eigenvalue eigenvector) of the window covariance. The
-// adjugate of a symmetric PSD matrix has the same eigenvectors with
-// eigenvalues l2*l3 >= l1*l3 >= l1*l2, so its largest column approximates
-// the normal and a power step refines it; this is several times cheaper
-// than a full 3x3 eigendecomposition and exact for a plane.
-bool NormalOfMoments(const Moments& m, Eigen::Vector3f* normal,
-                     float* curvature) {
-  const double inv = 1.0 / m.v[kN];
-  const double mx = m.v[kX] * inv, my = m.v[kY] * inv, mz = m.v[kZ] * inv;
-  // The covariance needs double for the subtraction; the rest is float.
-  const float a = static_cast<float>(m.v[kXX] * inv - mx * mx),
-              b = static_cast<float>(m.v[kXY] * inv - mx * my),
-              c = static_cast<float>(m.v[kXZ] * inv - mx * mz),
-              d = static_cast<float>(m.v[kYY] * inv - my * my),
-              e = static_cast<float>(m.v[kYZ] * inv - my * mz),
-              f = static_cast<float>(m.v[kZZ] * inv - mz * mz);
-  Eigen::Matrix3f adj;
-  adj << d * f - e * e, c * e - b * f, b * e - c * d,  //
-      c * e - b * f, a * f - c * c, b * c - a * e,     //
-      b * e - c * d, b * c - a * e, a * d - b * b;
-  int best = 0;
-  float best_norm = adj.col(0).squaredNorm();
-  for (int k = 1; k < 3; ++k) {
-    const float s = adj.col(k).squaredNorm();
-    if (s > best_norm) best_norm = s, best = k;
+// Everything one output row v needs: for each half-size h the integral rows
+// bounding the window rows [max(0, v - h), min(height - 1, v + h)].
+struct RowWindows {
+  int width = 0;
+  int min_half = 1, max_half = 1;
+  float radius_px_at_1m = 0;
+  float min_valid_fraction = 0;
+  const Moments* top[kMaxHalfWindowPx + 1];
+  const Moments* bottom[kMaxHalfWindowPx + 1];
+  const std::int32_t* edge_top[kMaxHalfWindowPx + 1];
+  const std::int32_t* edge_bottom[kMaxHalfWindowPx + 1];
+};
+
+// Per-row scratch, one array per quantity so the eigenvector step runs
+// over contiguous arrays and vectorises across the pixels of the row: the
+// window covariance (a b c / b d e / c e f), whether the pixel has a clean,
+// dense window, and the resulting normal and curvature.
+struct RowScratch {
+  std::vector<float> cov;  // 6 arrays of `width`: a, b, c, d, e, f
+  // 0/1 flags as float: a loop mixing byte and float data does not vectorise.
+  std::vector<float> nx, ny, nz, curvature, has_window, ok;
+  void Resize(int w) {
+    cov.resize(6 * static_cast<std::size_t>(w));
+    nx.resize(w), ny.resize(w), nz.resize(w), curvature.resize(w);
+    has_window.resize(w), ok.resize(w);
   }
-  const float trace = a + d + f;
-  // l2 * l3 << trace^2 means a rank-1 (line-like) scatter.
-  if (!(best_norm > 1e-12f * (trace * trace) * (trace * trace))) return false;
-  Eigen::Vector3f n = adj.col(best) * (1.0f / std::sqrt(best_norm));
-  n = adj * n;  // one power step: the error shrinks by l1 / l2
-  n *= 1.0f / std::sqrt(n.squaredNorm());
-  Eigen::Matrix3f cov;
-  cov << a, b, c, b, d, e, c, e, f;
-  *normal = n;
-  *curvature = trace > 0 ? n.dot(cov * n) / trace : 0.0f;
-  return true;
+};
+
+// Pass 1 of an output row (scalar: each pixel has its own window): the
+// depth-dependent half-size, shrunk until the window holds no
+// discontinuity pixel, hence neither side of any jump (the chessboard
+// distance to the nearest edge pixel minus one); then the covariance of a
+// clean window with enough valid points. Pixels with no clean window at the
+// smallest half-size are marked pending (filled from a neighbour later).
+__attribute__((target_clones("avx2", "default"))) void WindowCovariances(
+    const RowWindows& g, const Eigen::Vector3f* __restrict p,
+    std::uint8_t* __restrict pending, RowScratch* s) {
+  const int w = g.width;
+  float* __restrict cov = s->cov.data();
+  float* __restrict has = s->has_window.data();
+  for (int u = 0; u < w; ++u) {
+    has[u] = 0.0f;
+    const float z = p[u].z();
+    if (!std::isfinite(z)) continue;
+    // round-half-up of a positive value (= lround here), without the libm
+    // call per pixel.
+    int half = static_cast<int>(g.radius_px_at_1m / z + 0.5f);
+    half = std::clamp(half, g.min_half, g.max_half);
+    int u0, u1;
+    for (;; --half) {
+      u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
+      if (half < g.min_half) break;
+      const std::int32_t *t = g.edge_top[half], *b = g.edge_bottom[half];
+      if (b[u1 + 1] - b[u0] - t[u1 + 1] + t[u0] == 0) break;
+    }
+    if (half < g.min_half) {
+      pending[u] = 1;
+      continue;
+    }
+    // Box sum of the window, ((d - b) - c) + a per channel.
+    const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
+                  &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
+    const Double4 m0 = ((d.first - b.first) - c.first) + a.first;
+    const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
+    if (m0[0] < 3 || m0[0] < g.min_valid_fraction * area) continue;
+    const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
+    const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
+    // The covariance needs double for the subtraction; the rest is float.
+    const double inv = 1.0 / m0[0];
+    const double mx = m0[1] * inv, my = m0[2] * inv, mz = m0[3] * inv;
+    cov[u] = static_cast<float>(m1[0] * inv - mx * mx);
+    cov[w + u] = static_cast<float>(m1[1] * inv - mx * my);
+    cov[2 * w + u] = static_cast<float>(m1[2] * inv - mx * mz);
+    cov[3 * w + u] = static_cast<float>(m1[3] * inv - my * my);
+    cov[4 * w + u] = static_cast<float>(m2[0] * inv - my * mz);
+    cov[5 * w + u] = static_cast<float>(m2[1] * inv - mz * mz);
+    has[u] = 1.0f;
+  }
+}
+
+// Pass 2 of an output row, over contiguous arrays (vectorised across
+// pixels; no branch, every pixel computed, the invalid ones discarded by
+// `ok`): the normal is the smallest-eigenvalue eigenvector of the window
+// covariance. The adjugate of a symmetric PSD matrix has the same
+// eigenvectors with eigenvalues l2*l3 >= l1*l3 >= l1*l2, so its largest
+// column approximates the normal and a power step refines it (the error
+// shrinks by l1 / l2): several times cheaper than a 3x3 eigendecomposition
+// and exact for a plane. Normals are turned towards the camera.
+// (Every array is a parameter of its own: GCC vectorises this loop only when
+// it sees each one as a distinct restrict pointer.)
+__attribute__((target_clones("avx2", "default"))) void RowNormals(
+    int w, const float* __restrict cov_a, const float* __restrict cov_b,
+    const float* __restrict cov_c, const float* __restrict cov_d,
+    const float* __restrict cov_e, const float* __restrict cov_f,
+    const float* __restrict has, const float* __restrict xyz, float* __restrict out_x,
+    float* __restrict out_y, float* __restrict out_z, float* __restrict out_curvature,
+    float* __restrict ok) {
+  // Sums of three terms are associated as Eigen's unrolled reductions
+  // (x + (y + z)), the form this code had before it was vectorised.
+  for (int u = 0; u < w; ++u) {
+    const float a = cov_a[u], b = cov_b[u], c = cov_c[u], d = cov_d[u], e = cov_e[u],
+                f = cov_f[u];
+    // Adjugate (symmetric): columns (A00 A01 A02), (A01 A11 A12), (A02 A12 A22).
+    const float a00 = d * f - e * e, a01 = c * e - b * f, a02 = b * e - c * d;
+    const float a11 = a * f - c * c, a12 = b * c - a * e, a22 = a * d - b * b;
+    const float s0 = a00 * a00 + (a01 * a01 + a02 * a02);
+    const float s1 = a01 * a01 + (a11 * a11 + a12 * a12);
+    const float s2 = a02 * a02 + (a12 * a12 + a22 * a22);
+    // The largest column (the first of equal ones), as selects.
+    const bool take1 = s1 > s0;
+    const float best01 = take1 ? s1 : s0;
+    const bool take2 = s2 > best01;
+    const float best = take2 ? s2 : best01;
+    float x = take2 ? a02 : (take1 ? a01 : a00);
+    float y = take2 ? a12 : (take1 ? a11 : a01);
+    float z = take2 ? a22 : (take1 ? a12 : a02);
+    const float trace = (a + d) + f;
+    // l2 * l3 << trace^2 means a rank-1 (line-like) scatter.
+    const bool line_like = !(best > 1e-12f * (trace * trace) * (trace * trace));
+    const float scale = 1.0f / std::sqrt(best);
+    x *= scale, y *= scale, z *= scale;
+    float nx = a00 * x + (a01 * y + a02 * z);  // one power step
+    float ny = a01 * x + (a11 * y + a12 * z);
+    float nz = a02 * x + (a12 * y + a22 * z);
+    const float norm = 1.0f / std::sqrt(nx * nx + (ny * ny + nz * nz));
+    nx *= norm, ny *= norm, nz *= norm;
+    const float cx = a * nx + (b * ny + c * nz), cy = b * nx + (d * ny + e * nz),
+                cz = c * nx + (e * ny + f * nz);
+    const float rayleigh = (nx * cx + (ny * cy + nz * cz)) / trace;
+    const float curvature = trace > 0 ? rayleigh : 0.0f;
+    const float px = xyz[3 * u], py = xyz[3 * u + 1], pz = xyz[3 * u + 2];
+    const float flip = (nx * px + (ny * py + nz * pz)) > 0 ? -1.0f : 1.0f;
+    out_x[u] = nx * flip, out_y[u] = ny * flip, out_z[u] = nz * flip;
+    out_curvature[u] = curvature;
+    ok[u] = line_like ? 0.0f : has[u];
+  }
 }
 
 // 1 at both pixels of every 4-neighbour pair across a depth discontinuity.
@@ -229,7 +313,7 @@ bool NormalOptions::IsValid(std::string* why) const {
   };
   if (!(support_radius_m > 0)) return fail("normals.support_radius_m must be > 0");
   if (min_half_window_px < 1) return fail("normals.min_half_window_px must be >= 1");
-  if (max_half_window_px < min_half_window_px || max_half_window_px > 50)
+  if (max_half_window_px < min_half_window_px || max_half_window_px > kMaxHalfWindowPx)
     return fail("normals.max_half_window_px must be in [min_half_window_px, 50]");
   if (!(max_depth_change_factor > 0))
     return fail("normals.max_depth_change_factor must be > 0");
@@ -260,42 +344,35 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
   out->curvature.assign(n, kNaN);
 
   thread_local std::vector<std::uint8_t> edge, pending;
+  thread_local RowScratch scratch;
   EdgeMask(frame, options.max_depth_change_factor, &edge);
   pending.assign(n, 0);
+  scratch.Resize(w);
   IntegralRows integral(frame, edge.data(), options.max_half_window_px);
-  const float radius_px_at_1m = options.support_radius_m * frame.intrinsics.fx_px;
+  RowWindows g;
+  g.width = w;
+  g.min_half = options.min_half_window_px, g.max_half = options.max_half_window_px;
+  g.radius_px_at_1m = options.support_radius_m * frame.intrinsics.fx_px;
+  g.min_valid_fraction = options.min_valid_fraction;
   for (int v = 0; v < h; ++v) {
-    integral.BuildUpTo(std::min(h, v + options.max_half_window_px + 1));
+    integral.BuildUpTo(std::min(h, v + g.max_half + 1));
+    for (int half = 0; half <= g.max_half; ++half) {
+      const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
+      g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
+      g.edge_top[half] = integral.EdgeRow(v0), g.edge_bottom[half] = integral.EdgeRow(v1 + 1);
+    }
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const Eigen::Vector3f* p = frame.points.data() + row;
+    WindowCovariances(g, p, pending.data() + row, &scratch);
+    const float* cov = scratch.cov.data();
+    static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+    RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
+               scratch.has_window.data(), p->data(), scratch.nx.data(), scratch.ny.data(),
+               scratch.nz.data(), scratch.curvature.data(), scratch.ok.data());
     for (int u = 0; u < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      const Eigen::Vector3f& p = frame.points[i];
-      if (!std::isfinite(p.z())) continue;
-      // round-half-up of a positive value (= lround here), without the
-      // libm call per pixel.
-      int half = static_cast<int>(radius_px_at_1m / p.z() + 0.5f);
-      half = std::clamp(half, options.min_half_window_px, options.max_half_window_px);
-      // The largest half-size whose window holds no discontinuity pixel,
-      // hence neither side of any jump (the chessboard distance to the
-      // nearest edge pixel minus one).
-      int u0, u1, v0, v1;
-      for (;; --half) {
-        u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-        v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
-        if (half < options.min_half_window_px || !integral.HasEdge(u0, v0, u1, v1)) break;
-      }
-      if (half < options.min_half_window_px) {
-        pending[i] = 1;
-        continue;
-      }
-      const Moments m = integral.BoxSum(u0, v0, u1, v1);
-      const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
-      if (m.v[kN] < 3 || m.v[kN] < options.min_valid_fraction * area) continue;
-      Eigen::Vector3f normal;
-      float curvature;
-      if (!NormalOfMoments(m, &normal, &curvature)) continue;
-      if (normal.dot(p) > 0) normal = -normal;  // towards the camera
-      out->normals[i] = normal;
-      out->curvature[i] = curvature;
+      if (scratch.ok[u] == 0.0f) continue;
+      out->normals[row + u] = {scratch.nx[u], scratch.ny[u], scratch.nz[u]};
+      out->curvature[row + u] = scratch.curvature[u];
     }
   }
   FillNearEdges(frame, options.max_depth_change_factor,

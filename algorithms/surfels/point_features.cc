@@ -12,33 +12,92 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-// Eq. 3 for one offset (dv, du) of the forward half-window over one row:
-// each unordered pixel pair is visited once, so the (symmetric) angle is
-// computed once and added to both ends. Normals are in structure-of-arrays
-// form with zeros and a zero weight at invalid pixels, so the loops have no
-// branches and vectorise; cloned for AVX2 (dispatched at load time, no FMA,
-// so both versions give the same bits).
-__attribute__((target_clones("avx2", "default"))) void AccumulateOffset(
+// Eq. 3 for one offset (0, du), du > 0, of the forward half-window over one
+// row: each unordered pixel pair is visited once, so the (symmetric) angle
+// is computed once and added to both ends. Normals are in structure-of-
+// arrays form with zeros and a zero weight at invalid pixels, so the loops
+// have no branches and vectorise; cloned for AVX2 (dispatched at load time,
+// no FMA, so both versions give the same bits).
+__attribute__((target_clones("avx2", "default"))) void AccumulateSameRow(
     int u_begin, int u_end, std::size_t i0, std::size_t j0,
     const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
-    const float* __restrict weight, float* __restrict sum, float* __restrict count,
-    float* __restrict angle, float* __restrict pair) {
+    const float* __restrict weight, float* __restrict sum, float* __restrict angle) {
   for (int u = u_begin; u < u_end; ++u) {
     const std::size_t i = i0 + u, j = j0 + u;
     const float d = nx[i] * nx[j] + ny[i] * ny[j] + nz[i] * nz[j];
-    const float p = weight[i] * weight[j];
-    pair[u] = p;
-    angle[u] = FastAcos(d) * p;
+    angle[u] = FastAcos(d) * (weight[i] * weight[j]);
   }
-  // Separate loops: on the same row (dv = 0) the ranges [i0 + u] and
-  // [j0 + u] overlap.
+  // Separate loops: on the same row the ranges [i0 + u] and [j0 + u]
+  // overlap, and each sum takes its i-side terms before its j-side ones.
+  for (int u = u_begin; u < u_end; ++u) sum[i0 + u] += angle[u];
+  for (int u = u_begin; u < u_end; ++u) sum[j0 + u] += angle[u];
+}
+
+// The same for an offset (dv, du) with dv > 0: the i-side (row v) and the
+// j-side (row v + dv) are disjoint, so one loop adds to both (each sum
+// receives its terms in the same order as with separate loops).
+__attribute__((target_clones("avx2", "default"))) void AccumulateOtherRow(
+    int u_begin, int u_end, const float* __restrict nxi, const float* __restrict nyi,
+    const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
+    const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
+    float* __restrict sum_i, float* __restrict sum_j) {
   for (int u = u_begin; u < u_end; ++u) {
-    sum[i0 + u] += angle[u];
-    count[i0 + u] += pair[u];
+    const float d = nxi[u] * nxj[u] + nyi[u] * nyj[u] + nzi[u] * nzj[u];
+    const float a = FastAcos(d) * (wi[u] * wj[u]);
+    sum_i[u] += a;
+    sum_j[u] += a;
   }
-  for (int u = u_begin; u < u_end; ++u) {
-    sum[j0 + u] += angle[u];
-    count[j0 + u] += pair[u];
+}
+
+// Number of valid normals in the (2 radius + 1)^2 window of every pixel,
+// centre excluded (the denominator of Eq. 3): a separable box sum of the
+// 0/1 weights (exact in float), instead of a count per pixel pair.
+void NeighbourCounts(int w, int h, int radius, const float* weight, float* count) {
+  thread_local std::vector<float> column_buffer, prefix_buffer;
+  column_buffer.assign(w, 0.0f), prefix_buffer.resize(w + 1);
+  float* column = column_buffer.data();
+  float* prefix = prefix_buffer.data();
+  for (int r = 0; r < std::min(h, radius); ++r) {
+    for (int u = 0; u < w; ++u) column[u] += weight[static_cast<std::size_t>(r) * w + u];
+  }
+  for (int v = 0; v < h; ++v) {
+    // column[u] = valid pixels of column u in rows [v - radius, v + radius].
+    if (v + radius < h) {
+      const float* add = weight + static_cast<std::size_t>(v + radius) * w;
+      for (int u = 0; u < w; ++u) column[u] += add[u];
+    }
+    if (v - radius - 1 >= 0) {
+      const float* drop = weight + static_cast<std::size_t>(v - radius - 1) * w;
+      for (int u = 0; u < w; ++u) column[u] -= drop[u];
+    }
+    prefix[0] = 0.0f;
+    for (int u = 0; u < w; ++u) prefix[u + 1] = prefix[u] + column[u];
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const int u0 = std::max(0, u - radius), u1 = std::min(w, u + radius + 1);
+      count[row + u] = prefix[u1] - prefix[u0] - weight[row + u];
+    }
+  }
+}
+
+// Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
+// free so it vectorises: the atan2 form of Eq. 4 equals acos of the cosine
+// for unit vectors.
+__attribute__((target_clones("avx2", "default"))) void SoaNormalsAndGamma(
+    std::size_t n, const Eigen::Vector3f* __restrict points,
+    const Eigen::Vector3f* __restrict normals, float* __restrict nx, float* __restrict ny,
+    float* __restrict nz, float* __restrict weight, float* __restrict gamma,
+    std::uint8_t* __restrict valid) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const float px = points[i].x(), py = points[i].y(), pz = points[i].z();
+    const float qx = normals[i].x(), qy = normals[i].y(), qz = normals[i].z();
+    const bool ok = std::isfinite(pz) && std::isfinite(qx);
+    const float cosine = (qx * px + (qy * py + qz * pz)) /
+                         std::sqrt(px * px + (py * py + pz * pz));  // as Eigen's dot, norm;
+    gamma[i] = ok ? FastAcos(cosine) : kNaN;
+    nx[i] = ok ? qx : 0.0f, ny[i] = ok ? qy : 0.0f, nz[i] = ok ? qz : 0.0f;
+    weight[i] = ok ? 1.0f : 0.0f;
+    valid[i] = ok;
   }
 }
 
@@ -47,28 +106,31 @@ void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
   const std::size_t n = static_cast<std::size_t>(w) * h;
   // Per-thread accumulators reused across frames (no allocation and page
   // faults per call); cleared, since every pixel accumulates into them.
-  thread_local std::vector<float> sum_buffer, count_buffer, angle_buffer, pair_buffer;
-  sum_buffer.assign(n, 0.0f), count_buffer.assign(n, 0.0f);
-  angle_buffer.resize(w), pair_buffer.resize(w);
+  thread_local std::vector<float> sum_buffer, count_buffer, angle_buffer;
+  sum_buffer.assign(n, 0.0f), count_buffer.resize(n), angle_buffer.resize(w);
   float* sum = sum_buffer.data();
   float* count = count_buffer.data();
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
   for (int v = 0; v < h; ++v) {
     const std::size_t i0 = static_cast<std::size_t>(v) * w;
-    for (int dv = 0; dv <= radius && v + dv < h; ++dv) {
+    for (int du = 1; du <= radius; ++du) {
+      AccumulateSameRow(0, w - du, i0, i0 + du, nx, ny, nz, weight, sum, angle_buffer.data());
+    }
+    for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
       for (int du = -radius; du <= radius; ++du) {
-        if (dv == 0 && du <= 0) continue;  // forward half of the window only
         const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
         const std::size_t j0 = i0 + static_cast<std::size_t>(dv) * w + du;
-        AccumulateOffset(u_begin, u_end, i0, j0, nx, ny, nz, weight, sum, count,
-                         angle_buffer.data(), pair_buffer.data());
+        AccumulateOtherRow(u_begin, u_end, nx + i0, ny + i0, nz + i0, weight + i0, nx + j0,
+                           ny + j0, nz + j0, weight + j0, sum + i0, sum + j0);
       }
     }
   }
+  NeighbourCounts(w, h, radius, weight, count);
   beta->resize(n);
+  float* out = beta->data();
   for (std::size_t i = 0; i < n; ++i) {
-    (*beta)[i] = weight[i] > 0 ? (count[i] > 0 ? sum[i] / count[i] : 0.0f) : kNaN;
+    out[i] = weight[i] > 0 ? (count[i] > 0 ? sum[i] / count[i] : 0.0f) : kNaN;
   }
 }
 
@@ -102,24 +164,13 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   const std::size_t n = frame.size();
   out->width = w;
   out->height = h;
-  out->valid.assign(n, 0);
-  out->gamma_rad.assign(n, kNaN);
+  out->valid.resize(n), out->gamma_rad.resize(n);
   // Structure-of-arrays normals, per-thread and reused across frames.
-  thread_local std::vector<float> nx_buffer, ny_buffer, nz_buffer, weight_buffer;
-  nx_buffer.assign(n, 0.0f), ny_buffer.assign(n, 0.0f), nz_buffer.assign(n, 0.0f);
-  weight_buffer.assign(n, 0.0f);
-  float *nx = nx_buffer.data(), *ny = ny_buffer.data(), *nz = nz_buffer.data(),
-        *weight = weight_buffer.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f& p = frame.points[i];
-    const Eigen::Vector3f& nn = normals.normals[i];
-    if (!std::isfinite(p.z()) || !std::isfinite(nn.x())) continue;
-    out->valid[i] = 1;
-    nx[i] = nn.x(), ny[i] = nn.y(), nz[i] = nn.z();
-    weight[i] = 1.0f;
-    // Eq. 4: the atan2 form equals acos of the cosine for unit vectors.
-    out->gamma_rad[i] = FastAcos(nn.dot(p) / p.norm());
-  }
+  thread_local std::vector<float> normal_buffer;
+  normal_buffer.resize(4 * n);
+  float *nx = normal_buffer.data(), *ny = nx + n, *nz = ny + n, *weight = nz + n;
+  SoaNormalsAndGamma(n, frame.points.data(), normals.normals.data(), nx, ny, nz, weight,
+                     out->gamma_rad.data(), out->valid.data());
   ComputeBeta(w, h, sigma_px / 2, nx, ny, nz, weight, &out->beta_rad);
   ComputeLab(frame, &out->lab);
   for (std::size_t i = 0; i < n; ++i) {
