@@ -3,9 +3,13 @@
 // Quick shift links each pixel to its nearest neighbour of higher Parzen
 // density within max_dist (in the joint space (u, v, ratio * features));
 // the segments are the trees of that forest. When num_segments > 0 the
-// longest links of the forest are cut as well until that many trees remain
-// (VLFeat's documented use of the forest as a hierarchy), which is the knob
-// the Fig. 6 sweep turns. Writes surfel_labels only (invalid pixels 0).
+// segments come from quick shift's full hierarchy instead (VLFeat's
+// documented use of the forest as a hierarchy): each root of the forest is
+// linked to its nearest pixel of higher density anywhere in the image
+// (tau = infinity, one tree), and the longest links are cut until
+// num_segments segments of valid pixels remain. That is the knob the
+// Fig. 6 sweep turns; the count is met exactly unless the frame has fewer
+// valid pixels. Writes surfel_labels only (invalid pixels 0).
 #pragma once
 
 #include <cstdint>
@@ -27,8 +31,9 @@ struct QuickshiftOptions {
   // tau, the longest link of the forest in the joint space (vl_quickseg's
   // `maxdist`, VLFeat tutorial value 10); it also bounds the search window.
   double max_dist = 10.0;
-  // > 0: cut the forest's longest links until this many segments remain
-  // (fewer trees than this stay as they are); 0: only max_dist cuts.
+  // > 0: this many segments, cut from the full hierarchy (max_dist then
+  // only sizes VLFeat's first search window); 0: the trees of the forest
+  // at max_dist, however many there are.
   int num_segments = 0;
   // Quick shift links a pixel only to a neighbour of strictly higher
   // density, so a uniform region (a synthetic scene, a saturated patch)

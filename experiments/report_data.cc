@@ -172,7 +172,10 @@ double ReadConfidence(const fs::path& dir) {
   return 0.95;
 }
 
-Status RunDirsOf(const fs::path& dir, std::vector<fs::path>* run_dirs) {
+// The run directories of `dir`; for an experiment tree also the methods it
+// skipped (experiment.json "skipped_methods"), as "<experiment>: <entry>".
+Status RunDirsOf(const fs::path& dir, std::vector<fs::path>* run_dirs,
+                 std::vector<std::string>* skipped) {
   if (!fs::exists(dir)) {
     return NotFoundError(dir.string() + ": results directory not found");
   }
@@ -200,6 +203,22 @@ Status RunDirsOf(const fs::path& dir, std::vector<fs::path>* run_dirs) {
     std::string name;
     SG_RETURN_IF_ERROR(Get(r, "run", file, &name));
     run_dirs->push_back(dir / name);
+  }
+  const YAML::Node list = root["skipped_methods"];
+  if (list && !list.IsSequence()) {
+    return DataLossError(file.string() + ": \"skipped_methods\" is not a list");
+  }
+  if (!list) return Status::Ok();
+  std::string experiment;
+  SG_RETURN_IF_ERROR(Get(root, "experiment", file, &experiment, false));
+  for (const YAML::Node& m : list) {
+    if (!m.IsScalar()) {
+      return DataLossError(file.string() +
+                           ": \"skipped_methods\" has a non-string entry");
+    }
+    skipped->push_back((experiment.empty() ? dir.filename().string()
+                                           : experiment) +
+                       ": " + m.Scalar());
   }
   return Status::Ok();
 }
@@ -254,7 +273,7 @@ Status LoadResults(const std::vector<std::string>& dirs, ResultsData* data) {
   std::map<std::pair<std::string, std::string>, std::string> seen;
   for (const std::string& d : dirs) {
     std::vector<fs::path> run_dirs;
-    SG_RETURN_IF_ERROR(RunDirsOf(d, &run_dirs));
+    SG_RETURN_IF_ERROR(RunDirsOf(d, &run_dirs, &out.skipped_methods));
     const double confidence = ReadConfidence(d);
     for (const fs::path& rd : run_dirs) {
       RunData run;

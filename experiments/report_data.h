@@ -81,6 +81,9 @@ struct ResultsData {
   std::vector<std::string> sources;      // the directories given
   std::vector<RunData> runs;             // in source order, then run order
   std::vector<std::string> experiments;  // experiment names, first seen order
+  // Methods an experiment skipped (--skip-unavailable; experiment.json
+  // "skipped_methods"): "<experiment>: <label> (<name>): <reason>".
+  std::vector<std::string> skipped_methods;
 };
 
 // Loads one or more result directories. Each is an experiment tree (with

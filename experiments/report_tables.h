@@ -13,32 +13,18 @@
 // ci_high]" in percent (Table 3: "mean ± std [ci_low, ci_high]", ± over
 // folds as in the paper, the CI over images); "—" where a value does not
 // exist. Each row of ours names its dataset ("[generated fallback]" when the
-// real dataset was absent), frames and GT objects.
+// real dataset was absent), frames and GT objects. The shared cells are in
+// experiments/report_cells.h.
 #pragma once
 
 #include <string>
 
+#include "experiments/report_cells.h"
 #include "experiments/report_data.h"
 #include "experiments/report_paper.h"
 #include "experiments/report_table.h"
 
 namespace sg::experiments::report {
-
-// The cell for a value that does not exist.
-inline constexpr const char* kNoValue = "—";
-
-// 100 * fraction with `decimals` digits ("93.5").
-std::string FormatPercent(double fraction, int decimals);
-// "mean [ci_low, ci_high]" in percent, "mean" without a CI, kNoValue for
-// nullptr.
-std::string FormatPercentCi(const AggregateRow* row, int decimals);
-// The dataset id with a mark for generated data: "osd-learn",
-// "synthosd-learn [generated fallback]", "synthosd-learn [generated]".
-std::string DatasetCell(const RunDataset& dataset);
-// The method label with its sweep point: "slic (slic.region_size_px=20)".
-std::string MethodCell(const RunData& run);
-// Ok frames, with the failed ones: "45", "44 (+1 failed)".
-std::string FramesCell(const RunData& run);
 
 // Whether any run has the metrics of the table.
 bool HasTable1(const ResultsData& data);

@@ -28,6 +28,7 @@ list(APPEND SG_EXPERIMENTS_SOURCES
   report_data.cc
   report_fig6.cc
   report_paper.cc
+  report_cells.cc
   report_table.cc
   report_tables.cc
   reproduce.cc

@@ -4,6 +4,10 @@
 # annealing refinement of Sec. 3.1) and the over-segmentation baselines
 # GBH, SLIC, Quickshift (the paper's) and VCCS (Papon et al. 2013, where
 # the 3D metrics come from), each swept over its segment-count parameter.
+# The surfels' count is set by delta_Dc of Eq. 1 (surfels.comparator.
+# threshold; on learn20: 1.0 -> 52, 1.5 -> 6, 2.5 -> 3 surfels), the
+# baselines' by their own knob; tests/experiments/fig6_sweep_test.cc checks
+# that every sweep moves its count monotonically on a real frame.
 # The x-axis is the `segments` aggregate of each run, the y-axes the
 # boundary_recall_3d / undersegmentation_3d aggregates (summary.csv).
 # Ground truth: mOSD part level (every visible part its own region).
@@ -20,19 +24,18 @@ methods:
     label: surfelgrasp-initial
     set: {refinement: none, run_grasping: false}
     sweep:
-      surfels.comparator.threshold: [1.0, 1.5, 2.5]
+      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.0, 2.5]
   - name: surfelgrasp
     label: surfelgrasp-refined
     set: {refinement: annealing, run_grasping: false}
     sweep:
-      surfels.comparator.threshold: [1.0, 1.5, 2.5]
+      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.0, 2.5]
   # The baselines' keys: <method>.<field>, experiments/baseline_option_fields.cc.
   - name: slic
     sweep:
       slic.region_size_px: [40, 28, 20, 14, 10]
-  # Quickshift's forest cannot be cut below ~100-200 trees at its default
-  # kernel (baselines/quickshift_segmenter.h); num_segments cuts the longest
-  # links down to the target.
+  # Quickshift: num_segments cuts quick shift's full hierarchy (tau =
+  # infinity) to exactly that many segments (baselines/quickshift_segmenter.h).
   - name: quickshift
     sweep:
       quickshift.num_segments: [200, 400, 800, 1600]

@@ -9,11 +9,13 @@ sg_add_test(experiments_tests
     experiment_config_test.cc
     experiment_plan_test.cc
     experiment_runner_test.cc
+    fig6_sweep_test.cc
     frame_record_test.cc
     method_hostile_test.cc
     method_registry_test.cc
     option_set_test.cc
     pcl_baseline_methods_test.cc
+    report_cells_test.cc
     report_data_test.cc
     report_fig6_test.cc
     report_paper_test.cc

@@ -133,10 +133,17 @@ inline std::string FixtureFramesCsv(const FixtureRun& r) {
   return csv;
 }
 
-// Writes `dir`/experiment.json, config.yaml and one directory per run.
-inline void WriteExperimentFixture(const std::filesystem::path& dir,
-                                   const std::string& experiment,
-                                   const std::vector<FixtureRun>& runs) {
+// Writes `dir`/experiment.json (with `skipped` as its "skipped_methods"),
+// config.yaml and one directory per run.
+inline void WriteExperimentFixture(
+    const std::filesystem::path& dir, const std::string& experiment,
+    const std::vector<FixtureRun>& runs,
+    const std::vector<std::string>& skipped = {}) {
+  std::string skipped_list;
+  for (const std::string& m : skipped) {
+    skipped_list += std::string(skipped_list.empty() ? "" : ", ") + "\"" + m +
+                    "\"";
+  }
   std::string list;
   for (const FixtureRun& r : runs) {
     list += std::string(list.empty() ? "" : ", ") + "{\"run\": \"" + r.run +
@@ -155,7 +162,8 @@ inline void WriteExperimentFixture(const std::filesystem::path& dir,
   WriteText(dir / "experiment.json",
             "{\"format\": 1, \"experiment\": \"" + experiment +
                 "\", \"shard\": \"0/1\", \"runs\": [" + list +
-                "], \"skipped_methods\": [], \"fallbacks\": []}\n");
+                "], \"skipped_methods\": [" + skipped_list +
+                "], \"fallbacks\": []}\n");
   WriteText(dir / "config.yaml", "name: " + experiment +
                                      "\nbootstrap: {resamples: 1000, "
                                      "confidence: 0.9}\n");

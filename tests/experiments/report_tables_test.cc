@@ -167,27 +167,5 @@ TEST_F(ReportTablesTest, OsdCategoryTableMatchesTheCsv) {
   EXPECT_EQ(md.rows[1][md.Column("Frames")], kNoValue);
 }
 
-TEST(ReportFormatTest, Cells) {
-  EXPECT_EQ(FormatPercent(0.93456, 2), "93.46");
-  EXPECT_EQ(FormatPercentCi(nullptr, 1), kNoValue);
-  AggregateRow row;
-  row.mean = 0.5;
-  EXPECT_EQ(FormatPercentCi(&row, 1), "50.0");
-  row.ci_low = 0.25;
-  row.ci_high = 0.75;
-  EXPECT_EQ(FormatPercentCi(&row, 0), "50 [25, 75]");
-  RunDataset d;
-  d.name = "synthosd";
-  d.split = "learn";
-  d.generated = true;
-  EXPECT_EQ(DatasetCell(d), "synthosd-learn [generated]");
-  RunData run;
-  run.label = "slic";
-  run.sweep = {{"slic.region_size_px", "20"}};
-  run.frames = 3;
-  EXPECT_EQ(MethodCell(run), "slic (slic.region_size_px=20)");
-  EXPECT_EQ(FramesCell(run), "3");
-}
-
 }  // namespace
 }  // namespace sg::experiments::report

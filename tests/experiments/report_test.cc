@@ -65,6 +65,37 @@ TEST(ReportTest, WritesEveryTableAndThePlotData) {
   EXPECT_THAT(summary.warnings, Contains(HasSubstr("GENERATED FALLBACK")));
 }
 
+TEST(ReportTest, ListsSkippedMethodsAndReplacedDatasets) {
+  testing::ScratchDir dir;
+  testing::WriteExperimentFixture(
+      dir.path() / "exp", "fixture", testing::StandardFixtureRuns(),
+      {"vccs (vccs): no method 'vccs' is registered"});
+  ReportSummary summary;
+  Status s = WriteReport(Options(dir, false), &summary);
+  ASSERT_TRUE(s.ok()) << s.ToString();
+  const std::string md =
+      testing::ReadText(dir.path() / "report" / "report.md");
+  EXPECT_THAT(md, HasSubstr("### Skipped"));
+  EXPECT_THAT(md, HasSubstr("- Method skipped: fixture: vccs (vccs): no "
+                            "method 'vccs' is registered"));
+  EXPECT_THAT(md, HasSubstr("- Dataset replaced by generated data: "
+                            "synthwrgbd-scenes"));
+  EXPECT_THAT(summary.warnings, Contains(HasSubstr("method skipped: fixture")));
+  EXPECT_THAT(testing::ReadText(dir.path() / "report" / "report.tex"),
+              HasSubstr("\\item Method skipped: fixture: vccs"));
+
+  // Nothing skipped and nothing generated: the report says so.
+  testing::ScratchDir real;
+  auto runs = testing::StandardFixtureRuns();
+  for (auto& r : runs) r.fallback = false;
+  testing::WriteExperimentFixture(real.path() / "exp", "fixture", runs);
+  s = WriteReport(Options(real, false), &summary);
+  ASSERT_TRUE(s.ok()) << s.ToString();
+  EXPECT_THAT(testing::ReadText(real.path() / "report" / "report.md"),
+              HasSubstr("Nothing: every configured method ran on its real "
+                        "dataset."));
+}
+
 TEST(ReportTest, SaysWhichTablesAreMissing) {
   testing::ScratchDir dir;
   auto runs = testing::StandardFixtureRuns();
