@@ -117,16 +117,16 @@ struct RowWindows {
 
 // Per-row scratch, one array per quantity so the eigenvector step runs
 // over contiguous arrays and vectorises across the pixels of the row: the
-// window covariance (a b c / b d e / c e f), whether the pixel has a clean,
-// dense window, and the resulting normal and curvature.
+// window covariance (a b c / b d e / c e f) and whether the pixel has a
+// clean, dense window.
 struct RowScratch {
   std::vector<float> cov;  // 6 arrays of `width`: a, b, c, d, e, f
-  // 0/1 flags as float: a loop mixing byte and float data does not vectorise.
-  std::vector<float> nx, ny, nz, curvature, has_window, ok;
+  std::vector<float> has_window;  // 0/1 as float: mixing bytes and floats stops GCC
+  std::vector<float> normal;      // 3 arrays of `width`: x, y, z (NaN: no normal)
   void Resize(int w) {
     cov.resize(6 * static_cast<std::size_t>(w));
-    nx.resize(w), ny.resize(w), nz.resize(w), curvature.resize(w);
-    has_window.resize(w), ok.resize(w);
+    has_window.resize(w);
+    normal.resize(3 * static_cast<std::size_t>(w));
   }
 };
 
@@ -183,22 +183,22 @@ __attribute__((target_clones("avx2", "default"))) void WindowCovariances(
 }
 
 // Pass 2 of an output row, over contiguous arrays (vectorised across
-// pixels; no branch, every pixel computed, the invalid ones discarded by
-// `ok`): the normal is the smallest-eigenvalue eigenvector of the window
+// pixels; no branch, every pixel computed, NaN where the window is missing
+// or line-like): the normal is the smallest-eigenvalue eigenvector of the window
 // covariance. The adjugate of a symmetric PSD matrix has the same
 // eigenvectors with eigenvalues l2*l3 >= l1*l3 >= l1*l2, so its largest
 // column approximates the normal and a power step refines it (the error
 // shrinks by l1 / l2): several times cheaper than a 3x3 eigendecomposition
 // and exact for a plane. Normals are turned towards the camera.
 // (Every array is a parameter of its own: GCC vectorises this loop only when
-// it sees each one as a distinct restrict pointer.)
+// it sees each one as a distinct restrict pointer. The AoS output is written
+// by the caller: interleaved stores stop the vectorisation.)
 __attribute__((target_clones("avx2", "default"))) void RowNormals(
     int w, const float* __restrict cov_a, const float* __restrict cov_b,
     const float* __restrict cov_c, const float* __restrict cov_d,
     const float* __restrict cov_e, const float* __restrict cov_f,
     const float* __restrict has, const float* __restrict xyz, float* __restrict out_x,
-    float* __restrict out_y, float* __restrict out_z, float* __restrict out_curvature,
-    float* __restrict ok) {
+    float* __restrict out_y, float* __restrict out_z, float* __restrict out_curvature) {
   // Sums of three terms are associated as Eigen's unrolled reductions
   // (x + (y + z)), the form this code had before it was vectorised.
   for (int u = 0; u < w; ++u) {
@@ -234,32 +234,51 @@ __attribute__((target_clones("avx2", "default"))) void RowNormals(
     const float curvature = trace > 0 ? rayleigh : 0.0f;
     const float px = xyz[3 * u], py = xyz[3 * u + 1], pz = xyz[3 * u + 2];
     const float flip = (nx * px + (ny * py + nz * pz)) > 0 ? -1.0f : 1.0f;
-    out_x[u] = nx * flip, out_y[u] = ny * flip, out_z[u] = nz * flip;
-    out_curvature[u] = curvature;
-    ok[u] = line_like ? 0.0f : has[u];
+    const bool keep = !line_like && has[u] != 0.0f;
+    out_x[u] = keep ? nx * flip : kNaN;
+    out_y[u] = keep ? ny * flip : kNaN;
+    out_z[u] = keep ? nz * flip : kNaN;
+    out_curvature[u] = keep ? curvature : kNaN;
   }
 }
 
-// 1 at both pixels of every 4-neighbour pair across a depth discontinuity.
+// 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
+// discontinuity; false when either depth is NaN (the comparison fails).
+inline std::uint8_t Jump(float zi, float zj, float factor) {
+  return std::fabs(zi - zj) > factor * std::min(zi, zj);
+}
+
+// Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
+// down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
+// over the depths (stride 3 in the xyz array) so it vectorises.
+__attribute__((target_clones("avx2", "default"))) void RowJumps(
+    int w, const float* __restrict xyz, const float* __restrict below, float factor,
+    std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
+  for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);
+  right[w - 1] = 0;
+  if (below == nullptr) {
+    for (int u = 0; u < w; ++u) down[u] = 0;
+    return;
+  }
+  for (int u = 0; u < w; ++u) down[u] = Jump(xyz[3 * u + 2], below[3 * u + 2], factor);
+}
+
+// 1 at both pixels of every 4-neighbour pair across a depth discontinuity:
+// pixel (u, v) is an edge pixel when any of its four pairs jumps.
 void EdgeMask(const Frame& frame, float factor, std::vector<std::uint8_t>* edge) {
   const int w = frame.width, h = frame.height;
-  edge->assign(frame.size(), 0);
-  std::uint8_t* e = edge->data();
-  const Eigen::Vector3f* p = frame.points.data();
-  auto jump = [&](std::size_t i, std::size_t j) {
-    const float zi = p[i].z(), zj = p[j].z();
-    // False when either depth is NaN (the comparison fails).
-    return std::fabs(zi - zj) > factor * std::min(zi, zj);
-  };
+  edge->resize(frame.size());
+  thread_local std::vector<std::uint8_t> jumps;
+  jumps.assign(3 * static_cast<std::size_t>(w), 0);
+  std::uint8_t *right = jumps.data(), *down = right + w, *up = down + w;  // up: row above's down
+  const float* xyz = frame.points.data()->data();
   for (int v = 0; v < h; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * w;
-    for (int u = 0; u + 1 < w; ++u) {
-      if (jump(row + u, row + u + 1)) e[row + u] = e[row + u + 1] = 1;
-    }
-    if (v + 1 == h) break;
-    for (int u = 0; u < w; ++u) {
-      if (jump(row + u, row + u + w)) e[row + u] = e[row + u + w] = 1;
-    }
+    RowJumps(w, xyz + 3 * row, v + 1 < h ? xyz + 3 * (row + w) : nullptr, factor, right, down);
+    std::uint8_t* e = edge->data() + row;
+    e[0] = right[0] | down[0] | up[0];
+    for (int u = 1; u < w; ++u) e[u] = right[u] | right[u - 1] | down[u] | up[u];
+    std::swap(down, up);
   }
 }
 
@@ -340,8 +359,9 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
   const std::size_t n = frame.size();
   out->width = w;
   out->height = h;
-  out->normals.assign(n, Eigen::Vector3f(kNaN, kNaN, kNaN));
-  out->curvature.assign(n, kNaN);
+  // Every pixel is written below (NaN where there is no normal).
+  out->normals.resize(n);
+  out->curvature.resize(n);
 
   thread_local std::vector<std::uint8_t> edge, pending;
   thread_local RowScratch scratch;
@@ -365,15 +385,13 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     const Eigen::Vector3f* p = frame.points.data() + row;
     WindowCovariances(g, p, pending.data() + row, &scratch);
     const float* cov = scratch.cov.data();
+    float* nx = scratch.normal.data();
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
-               scratch.has_window.data(), p->data(), scratch.nx.data(), scratch.ny.data(),
-               scratch.nz.data(), scratch.curvature.data(), scratch.ok.data());
-    for (int u = 0; u < w; ++u) {
-      if (scratch.ok[u] == 0.0f) continue;
-      out->normals[row + u] = {scratch.nx[u], scratch.ny[u], scratch.nz[u]};
-      out->curvature[row + u] = scratch.curvature[u];
-    }
+               scratch.has_window.data(), p->data(), nx, nx + w, nx + 2 * w,
+               out->curvature.data() + row);
+    // Interleaved stores do not vectorise; the copy into the output is apart.
+    for (int u = 0; u < w; ++u) out->normals[row + u] = {nx[u], nx[w + u], nx[2 * w + u]};
   }
   FillNearEdges(frame, options.max_depth_change_factor,
                 options.max_half_window_px + 1, &pending, out);

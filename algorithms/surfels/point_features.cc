@@ -136,18 +136,37 @@ void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
 
 }  // namespace
 
-void ComputeLab(const Frame& frame, std::vector<Eigen::Vector3f>* lab) {
+namespace {
+
+// OpenCV's 8-bit Lab rescaled to L in [0, 100] and a, b centred on 0; NaN
+// where `valid` is given and 0.
+__attribute__((target_clones("avx2", "default"))) void RescaleLab(
+    std::size_t n, const std::uint8_t* __restrict lab8, const std::uint8_t* __restrict valid,
+    float* __restrict lab) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool keep = valid == nullptr || valid[i] != 0;
+    lab[3 * i] = keep ? lab8[3 * i] * (100.0f / 255.0f) : kNaN;
+    lab[3 * i + 1] = keep ? lab8[3 * i + 1] - 128.0f : kNaN;
+    lab[3 * i + 2] = keep ? lab8[3 * i + 2] - 128.0f : kNaN;
+  }
+}
+
+void Lab(const Frame& frame, const std::uint8_t* valid, std::vector<Eigen::Vector3f>* lab) {
   // Rgb8 is three packed bytes, so the colours are an 8UC3 image as they are.
   static_assert(sizeof(Rgb8) == 3);
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
   cv::Mat rgb(frame.height, frame.width, CV_8UC3,
               const_cast<Rgb8*>(frame.colors.data()));
   cv::Mat lab8;
   cv::cvtColor(rgb, lab8, cv::COLOR_RGB2Lab);
   lab->resize(frame.size());
-  const std::uint8_t* src = lab8.ptr<std::uint8_t>(0);
-  for (std::size_t i = 0; i < frame.size(); ++i, src += 3) {
-    (*lab)[i] = {src[0] * (100.0f / 255.0f), src[1] - 128.0f, src[2] - 128.0f};
-  }
+  RescaleLab(frame.size(), lab8.ptr<std::uint8_t>(0), valid, lab->data()->data());
+}
+
+}  // namespace
+
+void ComputeLab(const Frame& frame, std::vector<Eigen::Vector3f>* lab) {
+  Lab(frame, nullptr, lab);
 }
 
 Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
@@ -172,10 +191,7 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   SoaNormalsAndGamma(n, frame.points.data(), normals.normals.data(), nx, ny, nz, weight,
                      out->gamma_rad.data(), out->valid.data());
   ComputeBeta(w, h, sigma_px / 2, nx, ny, nz, weight, &out->beta_rad);
-  ComputeLab(frame, &out->lab);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!out->valid[i]) out->lab[i].setConstant(kNaN);
-  }
+  Lab(frame, out->valid.data(), &out->lab);
   return Status::Ok();
 }
 

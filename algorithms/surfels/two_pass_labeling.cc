@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace sg {
@@ -42,9 +43,6 @@ class EquivalenceTable {
 // arithmetic vectorises; the labelling loop then only reads bits.
 struct RowArrays {
   const float *x, *y, *z, *beta, *gamma;
-  RowArrays Offset(std::ptrdiff_t k) const {
-    return {x + k, y + k, z + k, beta + k, gamma + k};
-  }
 };
 struct ComparatorConstants {
   float t2, inv_beta, inv_gamma, inv_fx, step_per_m2, diagonal;
@@ -109,6 +107,15 @@ __attribute__((target_clones("avx2", "default"))) void RowComparisons(
   }
 }
 
+// Structure-of-arrays copy of the points (vectorised de-interleave).
+__attribute__((target_clones("avx2", "default"))) void SplitXyz(
+    std::size_t n, const float* __restrict xyz, float* __restrict x, float* __restrict y,
+    float* __restrict z) {
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = xyz[3 * i], y[i] = xyz[3 * i + 1], z[i] = xyz[3 * i + 2];
+  }
+}
+
 }  // namespace
 
 float ComparatorDistance(const Frame& frame, const PointFeatures& features,
@@ -142,25 +149,30 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
                               1.0f / frame.intrinsics.fx_px,
                               options.depth_step_per_m2,
                               std::numbers::sqrt2_v<float>};
-  // Structure-of-arrays points, per-thread and reused across frames.
+  // Structure-of-arrays points of the current and the previous row only
+  // (per-thread, reused across frames): a frame-sized copy would cost a
+  // second pass over memory for nothing.
   thread_local std::vector<float> xyz_buffer;
   thread_local std::vector<std::uint8_t> bits_buffer;
-  xyz_buffer.resize(3 * n);
+  xyz_buffer.resize(6 * static_cast<std::size_t>(w));
   bits_buffer.resize(3 * static_cast<std::size_t>(w));
-  float *x = xyz_buffer.data(), *y = x + n, *z = y + n;
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = frame.points[i].x(), y[i] = frame.points[i].y(), z[i] = frame.points[i].z();
-  }
+  float* cur_xyz = xyz_buffer.data();
+  float* prev_xyz = cur_xyz + 3 * w;
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+  const float* points = frame.points.data()->data();
   std::uint8_t *left = bits_buffer.data(), *diag = left + w, *top = diag + w;
-  const RowArrays all{x, y, z, features.beta_rad.data(), features.gamma_rad.data()};
+  const float *beta = features.beta_rad.data(), *gamma = features.gamma_rad.data();
   labels->assign(n, 0);
   std::uint32_t* lab = labels->data();
   EquivalenceTable table;
   // First pass: provisional labels and their equivalences.
   for (int v = 0; v < h; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * w;
-    const RowArrays cur = all.Offset(static_cast<std::ptrdiff_t>(row));
-    const RowArrays prev = all.Offset(static_cast<std::ptrdiff_t>(row) - w);
+    SplitXyz(w, points + 3 * row, cur_xyz, cur_xyz + w, cur_xyz + 2 * w);
+    const RowArrays cur{cur_xyz, cur_xyz + w, cur_xyz + 2 * w, beta + row, gamma + row};
+    const std::size_t above = v > 0 ? row - w : row;  // unused when v = 0
+    const RowArrays prev{prev_xyz, prev_xyz + w, prev_xyz + 2 * w, beta + above,
+                         gamma + above};
     RowComparisons(w, cur, v > 0 ? &prev : nullptr, c, left, diag, top);
     for (int u = 0; u < w; ++u) {
       const std::size_t i = row + u;
@@ -176,6 +188,7 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
       if (top[u]) visit(lab[i - w]);
       lab[i] = assigned != 0 ? assigned : table.Add();
     }
+    std::swap(cur_xyz, prev_xyz);
   }
   // Second pass: every provisional label becomes its set's final label,
   // numbered in raster order of first appearance. Provisional labels are

@@ -48,9 +48,17 @@ testing::CliResult RunLimited(const std::vector<std::string>& args,
                               const testing::ScratchDir& dir) {
   std::string command = "timeout -s KILL " + std::to_string(kTimeLimitS) +
                         " " + testing::ShellQuote(SG_CLI_BINARY);
-  for (const std::string& a : args) command += " " + testing::ShellQuote(a);
+  // Appended piecewise: GCC 12 reports a false -Wrestrict for
+  // "literal" + std::string&& here (GCC bug 105651).
+  for (const std::string& a : args) {
+    command += " ";
+    command += testing::ShellQuote(a);
+  }
   const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  command += " >" + testing::ShellQuote(out) + " 2>" + testing::ShellQuote(err);
+  command += " >";
+  command += testing::ShellQuote(out);
+  command += " 2>";
+  command += testing::ShellQuote(err);
   const int status = std::system(command.c_str());
   testing::CliResult r;
   // timeout exits 137 (128 + SIGKILL) when it kills; the shell reports a

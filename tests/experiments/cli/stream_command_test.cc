@@ -25,7 +25,12 @@ std::string WritePcdDir(const testing::ScratchDir& dir) {
                           synth::MakeCylinderOnTable(options),
                           synth::MakeBoxOnTable(synth::BoxView::kRotated45, options)};
   for (int k = 0; k < 3; ++k) {
-    const std::string path = (frames / ("f" + std::to_string(k) + ".pcd")).string();
+    // Built piecewise: GCC 12 reports a false -Wrestrict for
+    // "literal" + std::string&& here (GCC bug 105651).
+    std::string name = "f";
+    name += std::to_string(k);
+    name += ".pcd";
+    const std::string path = (frames / name).string();
     EXPECT_TRUE(WritePcd(path, scenes[k], PcdEncoding::kBinaryCompressed).ok());
   }
   return frames.string();
