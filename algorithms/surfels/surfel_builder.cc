@@ -17,13 +17,6 @@ struct Accumulator {
   double sum_beta = 0;
 };
 
-bool OnBoundary(const LabelImage& labels, int u, int v, Label l) {
-  const int w = labels.width(), h = labels.height();
-  return u == 0 || v == 0 || u + 1 == w || v + 1 == h ||
-         labels.at(u - 1, v) != l || labels.at(u + 1, v) != l ||
-         labels.at(u, v - 1) != l || labels.at(u, v + 1) != l;
-}
-
 }  // namespace
 
 void BuildSurfels(const Frame& frame, const NormalImage& normals,
@@ -40,8 +33,9 @@ void BuildSurfels(const Frame& frame, const NormalImage& normals,
   }
   // Runs of equal labels along each row are summed in a local accumulator
   // and added to the surfel's once (no store-to-load chain per pixel).
-  const int w = labels.width();
-  for (int v = 0; v < labels.height(); ++v) {
+  const int w = labels.width(), h = labels.height();
+  const Label* lab = labels.data().data();
+  for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w;) {
       const Label l = labels.at(u, v);
       if (l == kUnlabeled) {
@@ -53,7 +47,10 @@ void BuildSurfels(const Frame& frame, const NormalImage& normals,
       for (; u < w && labels.at(u, v) == l; ++u) {
         const std::size_t i = labels.Index(u, v);
         s.pixels.push_back(static_cast<std::uint32_t>(i));
-        if (OnBoundary(labels, u, v, l)) s.boundary.push_back(static_cast<std::uint32_t>(i));
+        // Interior pixels with four equal neighbours are the common case.
+        const bool interior = u > 0 && v > 0 && u + 1 < w && v + 1 < h && lab[i - 1] == l &&
+                              lab[i + 1] == l && lab[i - w] == l && lab[i + w] == l;
+        if (!interior) s.boundary.push_back(static_cast<std::uint32_t>(i));
         const Eigen::Vector3d p = frame.points[i].cast<double>();
         a.n += 1;
         a.sum_p += p;
