@@ -68,6 +68,9 @@ void AddCeresFields(std::vector<OptionField>* t) {
   t->push_back(Num("refinement.ceres.colour_weight",
                    SG_METHOD_OPT(surfels.refinement.ceres.colour_weight), 0.0f,
                    1e3f));
+  t->push_back(Num("refinement.ceres.inlier_residual",
+                   SG_METHOD_OPT(surfels.refinement.ceres.inlier_residual),
+                   1e-3f, 1e3f));
   t->push_back(Num("refinement.ceres.quadric_rms_trigger",
                    SG_METHOD_OPT(surfels.refinement.ceres.quadric_rms_trigger),
                    1e-3f, 1e3f));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "algorithms/surfels/boundary_candidates.h"
 #include "algorithms/surfels/fragments.h"
 #include "algorithms/surfels/surfel_objective.h"
 
@@ -22,50 +23,12 @@ double Uniform(std::mt19937_64* rng) {
   return static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
 }
 
-bool IsBoundary(const LabelImage& labels, int u, int v, Label l) {
-  const int w = labels.width(), h = labels.height();
-  auto other = [&](int uu, int vv) {
-    const Label m = labels.at(uu, vv);
-    return m != kUnlabeled && m != l;
-  };
-  return (u > 0 && other(u - 1, v)) || (u + 1 < w && other(u + 1, v)) ||
-         (v > 0 && other(u, v - 1)) || (v + 1 < h && other(u, v + 1));
-}
-
 // The label of least zeta among the 3D-adjacent surfels of the patch.
 Label BestLabel(const RefinementInput& in, const SurfelObjective& objective,
-                const std::vector<float>& patch_px, int u, int v, Label own) {
-  const Frame& frame = *in.frame;
-  const LabelImage& labels = objective.labels();
-  const int w = frame.width, h = frame.height, r = in.options->sigma_px / 2;
-  const std::size_t i = static_cast<std::size_t>(v) * w + u;
-  const Eigen::Vector3f& p = frame.points[i];
-  // AdjacencyThresholdM(z, d) = max(delta_adj, d * z / fx + step * z^2),
-  // hoisted out of the patch loop.
-  const float adjacency = in.options->refinement.adjacency_m;
-  const float footprint = p.z() / frame.intrinsics.fx_px;
-  const float step = in.options->comparator.depth_step_per_m2 * p.z() * p.z();
-  constexpr int kMaxCandidates = 12;
-  Label cand[kMaxCandidates];
-  int n = 0;
-  cand[n++] = own;
-  for (int dv = -r; dv <= r; ++dv) {
-    const int vv = v + dv;
-    if (vv < 0 || vv >= h) continue;
-    for (int du = -r; du <= r; ++du) {
-      const int uu = u + du;
-      if (uu < 0 || uu >= w) continue;
-      const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
-      const Label l = labels[j];
-      if (l == kUnlabeled) continue;
-      bool known = false;
-      for (int c = 0; c < n && !known; ++c) known = cand[c] == l;
-      if (known || n == kMaxCandidates) continue;
-      const float d_px = patch_px[(dv + r) * (2 * r + 1) + du + r];
-      const float t = std::max(adjacency, d_px * footprint + step);
-      if ((frame.points[j] - p).squaredNorm() < t * t) cand[n++] = l;
-    }
-  }
+                const BoundaryCandidates& search, int u, int v, Label own) {
+  const std::size_t i = objective.labels().Index(u, v);
+  Label cand[BoundaryCandidates::kMaxCandidates];
+  const int n = search.Find(objective.labels(), u, v, own, nullptr, cand);
   if (n == 1) return own;
   const PointFeatures& f = *in.features;
   const float inv_lab = 1.0f / in.options->refinement.lab_scale;
@@ -85,20 +48,18 @@ std::vector<Proposal> Propose(const RefinementInput& in,
                               const SurfelObjective& objective, bool random_subset,
                               std::mt19937_64* rng, std::size_t* examined) {
   const LabelImage& labels = objective.labels();
-  const int w = labels.width(), h = labels.height(), r = in.options->sigma_px / 2;
-  std::vector<float> patch_px;
-  for (int dv = -r; dv <= r; ++dv)
-    for (int du = -r; du <= r; ++du) patch_px.push_back(std::hypot(du, dv));
+  const int w = labels.width(), h = labels.height();
+  const BoundaryCandidates search(*in.frame, *in.options);
   const double fraction = in.options->refinement.proposal_fraction;
   std::vector<Proposal> proposals;
   *examined = 0;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const Label l = labels.at(u, v);
-      if (l == kUnlabeled || !IsBoundary(labels, u, v, l)) continue;
+      if (l == kUnlabeled || !IsBoundaryPixel(labels, u, v, l)) continue;
       if (random_subset && Uniform(rng) >= fraction) continue;
       ++*examined;
-      const Label best = BestLabel(in, objective, patch_px, u, v, l);
+      const Label best = BestLabel(in, objective, search, u, v, l);
       if (best != l) {
         proposals.push_back({static_cast<std::uint32_t>(labels.Index(u, v)), l, best});
       }

@@ -6,20 +6,13 @@
 #include <cstdio>
 #include <memory>
 
+#include "algorithms/surfels/boundary_candidates.h"
 #include "algorithms/surfels/fragments.h"
 
 namespace sg {
 namespace {
 
 constexpr std::size_t kMaxDiagnostics = 64;
-constexpr int kMaxCandidates = 12;
-// A point moves only to a surfel whose surface it fits: scaled geometric
-// residual r_d^2 + |r_n|^2 at most kInlierResidual^2 (3 noise scales). An
-// initial surfel that spans a crease holds points of the other face that
-// fit none of the candidates (e.g. a box's side sliver in its top's surfel
-// is centimetres off both the top's and the table's plane); moving them to
-// the less bad one would merge parts across the crease.
-constexpr float kInlierResidual = 3.0f;
 
 struct SurfelState {
   std::size_t count = 0;
@@ -43,7 +36,7 @@ class Refinement {
   Refinement(const RefinementInput& in, LabelImage* labels, RefinementSummary* summary)
       : in_(in), opt_(in.options->refinement.ceres), labels_(*labels), summary_(*summary),
         surfels_(static_cast<std::size_t>(labels->MaxLabel()) + 1),
-        queued_(labels->size(), 0) {
+        queued_(labels->size(), 0), search_(*in.frame, *in.options) {
     const PointFeatures& f = *in.features;
     for (std::size_t i = 0; i < labels_.size(); ++i) {
       const Label k = labels_[i];
@@ -53,9 +46,6 @@ class Refinement {
       s.sum_lab += f.lab[i].cast<double>();
       s.sum_beta += f.beta_rad[i];
     }
-    const int r = in.options->sigma_px / 2;
-    for (int dv = -r; dv <= r; ++dv)
-      for (int du = -r; du <= r; ++du) patch_px_.push_back(std::hypot(du, dv));
     inv_lab_ = 1.0f / in.options->refinement.lab_scale;
     inv_beta_ = 1.0f / in.options->refinement.beta_scale_rad;
   }
@@ -84,7 +74,11 @@ class Refinement {
   }
 
  private:
-  // Whether point i fits surfel k's surface (kInlierResidual).
+  // Whether point i fits surfel k's surface (inlier_residual). An initial
+  // surfel that spans a crease holds points of the other face that fit
+  // none of the candidates (e.g. a box's side sliver in its top's surfel is
+  // centimetres off both the top's and the table's plane); moving them to
+  // the less bad one would merge parts across the crease.
   bool IsInlier(std::size_t i, Label k) const {
     const Eigen::Vector3f& p = in_.frame->points[i];
     float d;
@@ -93,7 +87,7 @@ class Refinement {
     const float rd = d * InverseDistanceScale(opt_, p.z());
     const float rn2 = (nk - in_.normals->normals[i]).squaredNorm() /
                       (opt_.normal_scale_rad * opt_.normal_scale_rad);
-    return rd * rd + rn2 <= kInlierResidual * kInlierResidual;
+    return rd * rd + rn2 <= opt_.inlier_residual * opt_.inlier_residual;
   }
   float PointCost(std::size_t i, Label k) const {
     const SurfelState& s = surfels_[k];
@@ -105,7 +99,6 @@ class Refinement {
                          opt_) +
            opt_.colour_weight * RobustRho(opt_.loss, zeta2);
   }
-  int Candidates(int u, int v, Label own, Label* out) const;
   void Diagnose(int round, Label k, const std::string& what);
   void GatherSamples();
   void Move(std::size_t i, Label to) {
@@ -127,7 +120,7 @@ class Refinement {
   RefinementSummary& summary_;
   std::vector<SurfelState> surfels_;
   std::vector<std::uint8_t> queued_;
-  std::vector<float> patch_px_;
+  BoundaryCandidates search_;
   float inv_lab_ = 1.0f, inv_beta_ = 1.0f;
   std::size_t suppressed_diagnostics_ = 0;
 };
@@ -245,44 +238,17 @@ void Refinement::FitDirty(int round) {
   }
 }
 
-// The own surfel first, then each other live, unfrozen surfel with a point
-// in the sigma x sigma patch closer than the adjacency threshold.
-int Refinement::Candidates(int u, int v, Label own, Label* cand) const {
-  const Frame& frame = *in_.frame;
-  const int w = frame.width, h = frame.height, r = in_.options->sigma_px / 2;
-  const Eigen::Vector3f& p = frame.points[labels_.Index(u, v)];
-  const float adjacency = in_.options->refinement.adjacency_m;
-  const float footprint = p.z() / frame.intrinsics.fx_px;
-  const float step = in_.options->comparator.depth_step_per_m2 * p.z() * p.z();
-  int n = 0;
-  cand[n++] = own;
-  for (int dv = -r; dv <= r; ++dv) {
-    const int vv = v + dv;
-    if (vv < 0 || vv >= h) continue;
-    for (int du = -r; du <= r; ++du) {
-      const int uu = u + du;
-      if (uu < 0 || uu >= w) continue;
-      const std::size_t j = labels_.Index(uu, vv);
-      const Label l = labels_[j];
-      if (l == kUnlabeled || surfels_[l].frozen || n == kMaxCandidates) continue;
-      bool known = false;
-      for (int c = 0; c < n && !known; ++c) known = cand[c] == l;
-      if (known) continue;
-      const float t = std::max(adjacency, patch_px_[(dv + r) * (2 * r + 1) + du + r] * footprint + step);
-      if ((frame.points[j] - p).squaredNorm() < t * t) cand[n++] = l;
-    }
-  }
-  return n;
-}
-
 // One breadth-first sweep from the boundary (header). Returns moved points.
 std::size_t Refinement::Reassign(std::size_t* examined) {
   const int w = labels_.width(), h = labels_.height();
   std::vector<std::pair<std::uint32_t, int>> queue;
   // live[l]: label l is a surfel that may lose or gain points (not 0, not
   // frozen); a byte table keeps the raster pass cheap.
-  std::vector<std::uint8_t> live_label(surfels_.size(), 0);
-  for (std::size_t k = 1; k < surfels_.size(); ++k) live_label[k] = !surfels_[k].frozen;
+  std::vector<std::uint8_t> live_label(surfels_.size(), 0), frozen(surfels_.size(), 0);
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    frozen[k] = surfels_[k].frozen;
+    live_label[k] = !frozen[k];
+  }
   auto live = [&](int u, int v) { return live_label[labels_.at(u, v)] != 0; };
   const Label* lab = labels_.data().data();
   for (int v = 0; v < h; ++v) {
@@ -301,14 +267,14 @@ std::size_t Refinement::Reassign(std::size_t* examined) {
   }
   std::size_t moved = 0;
   *examined = 0;
-  Label cand[kMaxCandidates];
+  Label cand[BoundaryCandidates::kMaxCandidates];
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const auto [i, depth] = queue[head];
     queued_[i] = 0;
     const Label own = labels_[i];
     if (surfels_[own].frozen) continue;
     const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-    const int n = Candidates(u, v, own, cand);
+    const int n = search_.Find(labels_, u, v, own, frozen.data(), cand);
     if (n == 1) continue;
     ++*examined;
     Label best = own;

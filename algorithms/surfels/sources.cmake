@@ -2,6 +2,7 @@
 # objective (Eq. 5-7), refiners, surfel records, the Segmenter.
 list(APPEND SG_ALGORITHMS_SOURCES
   surfels/annealing_refiner.cc
+  surfels/boundary_candidates.cc
   surfels/ceres_refiner.cc
   surfels/fragments.cc
   surfels/point_features.cc

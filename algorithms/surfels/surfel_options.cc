@@ -85,6 +85,8 @@ bool CeresRefinementOptions::IsValid(std::string* why) const {
   if (!(distance_scale_m > 0) || !(normal_scale_rad > 0))
     return Fail(why, "refinement.ceres.distance_scale_m and normal_scale_rad must be > 0");
   if (!(colour_weight >= 0)) return Fail(why, "refinement.ceres.colour_weight must be >= 0");
+  if (!(inlier_residual > 0))
+    return Fail(why, "refinement.ceres.inlier_residual must be > 0");
   if (!(quadric_rms_trigger > 0))
     return Fail(why, "refinement.ceres.quadric_rms_trigger must be > 0");
   if (!(quadric_min_gain >= 0 && quadric_min_gain < 1))

@@ -88,6 +88,12 @@ struct CeresRefinementOptions {
   float distance_scale_m = 0.0015f;
   float normal_scale_rad = 0.15f;  // s_n (|n_k - n_p| ~ angle in radians)
   float colour_weight = 1.0f;      // weight of the Eq. 8 term
+  // A point moves only to a surfel whose surface it fits: scaled geometric
+  // residual sqrt(r_d^2 + |r_n|^2) <= inlier_residual (noise scales s_d,
+  // s_n). Keeps points of a face the initial surfel wrongly spans (a box
+  // side sliver in its top's surfel) from being pushed to a surface they
+  // do not lie on either (paper/method_notes.md, "Ceres refinement").
+  float inlier_residual = 3.0f;
   // Model selection: a quadric is tried when the plane's RMS point-to-plane
   // distance on the sample exceeds quadric_rms_trigger * s_d, and kept when
   // its robust cost is at most (1 - quadric_min_gain) times the plane's.

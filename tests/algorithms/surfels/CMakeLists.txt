@@ -1,6 +1,7 @@
 sg_add_test(surfels_tests
   SOURCES
     annealing_refiner_test.cc
+    boundary_candidates_test.cc
     ceres_refiner_test.cc
     point_features_test.cc
     surface_model_test.cc

@@ -193,6 +193,21 @@ TEST(CeresRefinerTest, ReportsFailedSolvesAndFreezesTheirSurfels) {
   EXPECT_EQ(refiner.models()[tiny].kind, SurfaceKind::kNone);
 }
 
+// The inlier bound (refinement.ceres.inlier_residual) decides which moves
+// are allowed: far below the sensor noise, few points fit another surface
+// and the misplaced boundary is not recovered (it is with the default, 3).
+TEST(CeresRefinerTest, APointMovesOnlyToASurfaceItFits) {
+  BoxFixture fx;
+  const LabelImage misplaced = fx.Misplaced(fx.front, fx.table, 4);
+  fx.options.refinement.ceres.inlier_residual = 0.05f;
+  LabelImage labels = misplaced;
+  CeresRefiner refiner;
+  RefinementSummary summary;
+  ASSERT_TRUE(refiner.Refine(fx.Input(), &labels, &summary, {}).ok());
+  EXPECT_GT(fx.WrongBeyond(labels, 2), 50u) << summary.termination;
+  fx.ExpectValidPartition(labels);
+}
+
 TEST(CeresRefinerTest, DeterministicAndStopsWhenNothingMoves) {
   const BoxFixture fx;
   LabelImage a = fx.Misplaced(fx.table, fx.front, -4), b = a;

@@ -165,6 +165,10 @@ TEST(SurfelOptionsTest, DefaultsAreValidAndNamesParse) {
   std::string why;
   EXPECT_FALSE(bad.IsValid(&why));
   EXPECT_NE(why.find("refinement.ceres.max_fit_points"), std::string::npos) << why;
+  bad = {};
+  bad.refinement.ceres.inlier_residual = 0;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("refinement.ceres.inlier_residual"), std::string::npos) << why;
 }
 
 }  // namespace
