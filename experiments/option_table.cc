@@ -93,6 +93,16 @@ void AddSurfelFields(std::vector<OptionField>* t) {
   t->push_back(Num("surfels.sigma_px", SG_METHOD_OPT(surfels.sigma_px), 1, 51));
   t->push_back(Num("surfels.min_surfel_core_px",
                    SG_METHOD_OPT(surfels.min_surfel_core_px), 0, 1000000));
+  t->push_back(Bool("surfels.normal_split.enabled",
+                    SG_METHOD_OPT(surfels.normal_split.enabled)));
+  t->push_back(Num("surfels.normal_split.min_angle_rad",
+                   SG_METHOD_OPT(surfels.normal_split.min_angle_rad), 1e-3f, 3.14f));
+  t->push_back(Num("surfels.normal_split.max_valley_fraction",
+                   SG_METHOD_OPT(surfels.normal_split.max_valley_fraction), 0.0f, 1.0f));
+  t->push_back(Num("surfels.normal_split.min_piece_px",
+                   SG_METHOD_OPT(surfels.normal_split.min_piece_px), 1, 1000000));
+  t->push_back(Num("surfels.normal_split.max_depth",
+                   SG_METHOD_OPT(surfels.normal_split.max_depth), 1, 16));
   t->push_back(Num("surfels.comparator.threshold",
                    SG_METHOD_OPT(surfels.comparator.threshold), 1e-3f, 1e3f));
   t->push_back(Num("surfels.comparator.depth_step_per_m2",
@@ -164,6 +174,8 @@ void AddGroupingFields(std::vector<OptionField>* t) {
                    10.0f));
   t->push_back(Bool("grouping.convexity.section_planes",
                     SG_METHOD_OPT(grouping.convexity.section_planes)));
+  t->push_back(Num("grouping.convexity.min_section_plane_width_m",
+                   SG_METHOD_OPT(grouping.convexity.min_section_plane_width_m), 0.0f, 1.0f));
   t->push_back(Bool("grouping.convexity.require_all_lines",
                     SG_METHOD_OPT(grouping.convexity.require_all_lines)));
   t->push_back(Num("grouping.coplanarity.max_normal_angle_rad",

@@ -25,6 +25,10 @@ bool ConvexityOptions::IsValid(std::string* why) const {
     *why = "convexity.outlier_fraction must be in [0, 0.5)";
     return false;
   }
+  if (!(min_section_plane_width_m >= 0.0f) || !std::isfinite(min_section_plane_width_m)) {
+    *why = "convexity.min_section_plane_width_m must be a finite distance >= 0";
+    return false;
+  }
   if (!(min_section_length_m >= 0.0f) || !std::isfinite(min_section_length_m)) {
     *why = "convexity.min_section_length_m must be a finite distance >= 0";
     return false;
@@ -134,7 +138,14 @@ SectionPoints SplitIntoSections(const SurfelGeometry& s, const Sections& sec,
   }
   const LocalPlane global{s.normal, s.offset_m};
   out.planes.assign(sec.count, global);
-  if (!options.section_planes || !sec.restricted) return out;
+  // A section narrower than min_section_plane_width_m is a thin slab of the
+  // surfel: its points lie near one line, the plane through them is
+  // undetermined (it can turn about that line) and d_p against it means
+  // nothing, so such sections keep the global plane.
+  if (!options.section_planes || !sec.restricted ||
+      sec.length / static_cast<float>(sec.count) < options.min_section_plane_width_m) {
+    return out;
+  }
   std::vector<Eigen::Vector3f> pts;
   for (int k = 0; k < sec.count; ++k) {
     if (out.members[k].size() < 10) continue;

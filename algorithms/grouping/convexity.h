@@ -48,6 +48,11 @@ struct ConvexityOptions {
   // which makes e.g. a partly hidden lid look concave. false = the paper's
   // literal whole-surfel planes.
   bool section_planes = true;
+  // Section planes are fitted only in sections at least this wide along the
+  // boundary (its length / num_lines); narrower sections are thin slabs
+  // whose points lie near one line, so their plane is undetermined and they
+  // keep the surfel's own plane. 0 = always fit (session 2 behaviour).
+  float min_section_plane_width_m = 0.01f;
   // The paper checks "a set of 5 lines" and merges when all are convex: a
   // pair for which fewer than num_lines lines can be built (a shared
   // boundary shorter than min_section_length_m, or sections without points

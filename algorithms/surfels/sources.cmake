@@ -4,6 +4,7 @@ list(APPEND SG_ALGORITHMS_SOURCES
   surfels/annealing_refiner.cc
   surfels/ceres_refiner.cc
   surfels/fragments.cc
+  surfels/normal_split.cc
   surfels/point_features.cc
   surfels/surface_model.cc
   surfels/surfel_builder.cc

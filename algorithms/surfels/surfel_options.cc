@@ -111,6 +111,18 @@ bool RefinementOptions::IsValid(std::string* why) const {
   return ceres.IsValid(why);
 }
 
+bool NormalSplitOptions::IsValid(std::string* why) const {
+  if (!(min_angle_rad > 0 && min_angle_rad < 3.1415927f))
+    return Fail(why, "surfels.normal_split.min_angle_rad must be in (0, pi)");
+  if (!(max_valley_fraction >= 0 && max_valley_fraction <= 1))
+    return Fail(why, "surfels.normal_split.max_valley_fraction must be in [0, 1]");
+  if (min_piece_px < 1)
+    return Fail(why, "surfels.normal_split.min_piece_px must be >= 1");
+  if (max_depth < 1 || max_depth > 16)
+    return Fail(why, "surfels.normal_split.max_depth must be in [1, 16]");
+  return true;
+}
+
 bool SurfelOptions::IsValid(std::string* why) const {
   if (!normals.IsValid(why)) return false;
   if (sigma_px < 3 || sigma_px % 2 == 0 || sigma_px > 31)
@@ -118,6 +130,7 @@ bool SurfelOptions::IsValid(std::string* why) const {
   if (!comparator.IsValid(why)) return false;
   if (min_surfel_core_px < 0)
     return Fail(why, "surfels.min_surfel_core_px must be >= 0");
+  if (!normal_split.IsValid(why)) return false;
   return refinement.IsValid(why);
 }
 

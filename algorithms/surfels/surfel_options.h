@@ -137,6 +137,29 @@ struct RefinementOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Splitting of two-pass segments that hold two surfaces (not in the paper;
+// paper/method_notes.md, "Normal-mode split"). One leaking pixel pair is
+// enough for the two-pass union-find to join two surfaces, e.g. the top of a
+// stacked box and the top of the box below it through the smoothed normals
+// of the crease between them; no later stage can undo it (grouping only
+// merges surfels). A segment is split when its normals form two modes:
+// 2-means on the unit normals gives two mean directions at least
+// min_angle_rad apart, few normals lie between them (the middle third of the
+// arc holds at most max_valley_fraction of the pixels: a crease, not a
+// curved surface such as a cylinder), and the pixels of each mode,
+// connected in the image and adjacent in 3D, form at least two pieces of
+// min_piece_px pixels. Every piece gets its own label (smaller ones become
+// fragments); large pieces are tested again, up to max_depth levels.
+struct NormalSplitOptions {
+  bool enabled = false;                   // false: the paper (no split)
+  float min_angle_rad = 0.5235988f;       // 30 deg between the two modes
+  float max_valley_fraction = 0.15f;      // of the segment's pixels
+  int min_piece_px = 200;                 // pixels of a piece that counts
+  int max_depth = 3;                      // recursion levels
+
+  bool IsValid(std::string* why) const;
+};
+
 struct SurfelOptions {
   NormalOptions normals;
   // sigma (pixels, odd): side of the square neighbourhood Omega of Eq. 3
@@ -150,6 +173,8 @@ struct SurfelOptions {
   // Its pixels are re-assigned by the zeta rule of Eq. 8 to adjacent surfels
   // (wave by wave from the surviving surfels); pixels no surfel reaches stay 0.
   int min_surfel_core_px = 30;
+  // Split two-pass segments with two normal modes before the fragments.
+  NormalSplitOptions normal_split;
   RefinementOptions refinement;
 
   bool IsValid(std::string* why) const;

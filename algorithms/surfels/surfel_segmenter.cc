@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "algorithms/surfels/fragments.h"
+#include "algorithms/surfels/normal_split.h"
 #include "algorithms/surfels/surfel_builder.h"
 #include "algorithms/surfels/two_pass_labeling.h"
 
@@ -49,7 +50,12 @@ Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
                                        &segments, &out->two_pass_segments));
   }
   {
+    // The optional normal-mode split is timed with the fragments it feeds.
     ScopedStageTimer timer(&out->timings, "fragments");
+    int num_split = 0;
+    SG_RETURN_IF_ERROR(SplitSegmentsByNormals(frame, out->normals, options, &segments,
+                                              &out->two_pass_segments, &num_split));
+    out->split_segments = num_split;
     SG_RETURN_IF_ERROR(AbsorbFragments(frame, out->features, options, segments,
                                        out->two_pass_segments, &out->initial_labels));
   }

@@ -19,7 +19,9 @@ namespace sg {
 struct SurfelStageOutput {
   NormalImage normals;
   PointFeatures features;
-  std::uint32_t two_pass_segments = 0;  // before fragment absorption
+  // Before fragment absorption (with the pieces of the normal-mode split).
+  std::uint32_t two_pass_segments = 0;
+  int split_segments = 0;  // two-pass segments cut by the normal-mode split
   LabelImage initial_labels;            // S: after fragment absorption
   LabelImage labels;                    // S*: after refinement
   RefinementSummary refinement;

@@ -68,6 +68,44 @@ TEST(ConvexityTest, BoxFacesAreConvexAndTheTableConcave) {
   }
 }
 
+TEST(ConvexityTest, ShortContactOfABoxOnTheTableStaysConcave) {
+  // A box face standing on the table, touching it along only 1.3 cm (as a
+  // box side on a box top in OSD learn22): 5 sections of 2.6 mm are thin
+  // slabs whose own plane is undetermined, so they keep the surfels' planes
+  // (min_section_plane_width_m) and the pair is concave, as along the whole
+  // boundary.
+  int table;
+  testing::SceneBuilder b = Table(&table);
+  const int box = b.AddBox({0.0f, 0.05f, 0.06f}, {0.16f, 0.10f, 0.12f}, 0.5f);
+  const Prepared p = Prepare(b, 0.0015f);
+  const Label front = p.scene.SurfelsOf(box, 2).front();
+  Label floor = kUnlabeled;
+  int e = -1;
+  for (Label t : p.scene.SurfelsOf(table, 0)) {
+    if (p.graph.Find(front, t) >= 0) floor = t, e = p.graph.Find(front, t);
+  }
+  ASSERT_GE(e, 0);
+  std::vector<Eigen::Vector3f> all;
+  for (std::uint32_t i : p.graph.edges[e].contact_pixels) {
+    all.push_back(p.scene.frame.points[i]);
+  }
+  ASSERT_GT(all.size(), 20u);
+  std::vector<Eigen::Vector3f> contacts;
+  for (const Eigen::Vector3f& q : all) {
+    if ((q - all[all.size() / 2]).norm() < 0.0065f) contacts.push_back(q);
+  }
+  ASSERT_GE(contacts.size(), 4u);
+  const ConvexityResult r =
+      TestConvexity(p.geometry[front - 1], p.geometry[floor - 1], contacts,
+                    ConvexityOptions());
+  EXPECT_EQ(r.lines_tested, 5);
+  EXPECT_EQ(r.relation, ShapeRelation::kConcave) << "max d_p " << r.max_dp_m;
+  ConvexityOptions bad;
+  bad.min_section_plane_width_m = -1.0f;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+}
+
 TEST(ConvexityTest, FewerThanAllLinesIsUndetermined) {
   // Two faces of a box touching in only a few contact points (a boundary
   // shorter than min_section_length_m gives one line): "merge when all 5

@@ -2,6 +2,7 @@ sg_add_test(surfels_tests
   SOURCES
     annealing_refiner_test.cc
     ceres_refiner_test.cc
+    normal_split_test.cc
     point_features_test.cc
     surface_model_test.cc
     surfel_objective_test.cc
