@@ -18,9 +18,8 @@ Frame Frame::Allocate(std::string id, int width, int height) {
 }
 
 std::size_t Frame::CountValid() const {
-  return static_cast<std::size_t>(std::count_if(
-      points.begin(), points.end(),
-      [](const Eigen::Vector3f& p) { return std::isfinite(p.z()); }));
+  return static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), IsValidPoint));
 }
 
 bool Frame::IsConsistent() const {

@@ -25,6 +25,8 @@ struct Frame {
   int width = 0;
   int height = 0;
   // Camera-frame points in metres; an invalid pixel has NaN coordinates.
+  // A point with any non-finite coordinate (NaN or +-inf in x, y or z) is
+  // invalid, whatever the other coordinates hold.
   std::vector<Eigen::Vector3f> points;
   std::vector<Rgb8> colors;
   CameraIntrinsics intrinsics;
@@ -34,7 +36,13 @@ struct Frame {
   static Frame Allocate(std::string id, int width, int height);
 
   std::size_t size() const { return points.size(); }
-  bool IsValid(std::size_t i) const { return std::isfinite(points[i].z()); }
+  // Whether point `p` is a valid measurement: x, y and z all finite.
+  static bool IsValidPoint(const Eigen::Vector3f& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y()) &&
+           std::isfinite(p.z());
+  }
+  bool IsValid(std::size_t i) const { return IsValidPoint(points[i]); }
+  // Number of valid pixels (IsValid).
   std::size_t CountValid() const;
 
   // Structural invariants: sizes agree with width x height.

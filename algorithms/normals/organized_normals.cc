@@ -94,8 +94,9 @@ class IntegralRows {
     std::int32_t edge_row = 0;
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3f& q = p[u];
-      // An invalid point adds zeros (exactly what skipping it did).
-      const bool valid = std::isfinite(q.z());
+      // An invalid point adds zeros (exactly what skipping it did); one
+      // non-finite x or y would poison every later sum of the integral.
+      const bool valid = Frame::IsValidPoint(q);
       const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0,
                    z = valid ? q.z() : 0.0;
       const double add[kChannels] = {valid ? 1.0 : 0.0, x, y, z, x * x,
@@ -269,7 +270,7 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const Eigen::Vector3f& p = frame.points[i];
-      if (!std::isfinite(p.z())) continue;
+      if (!Frame::IsValidPoint(p)) continue;
       // round-half-up of a positive value (= lround here), without the
       // libm call per pixel.
       int half = static_cast<int>(radius_px_at_1m / p.z() + 0.5f);

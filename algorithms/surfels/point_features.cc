@@ -113,7 +113,7 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = frame.points[i];
     const Eigen::Vector3f& nn = normals.normals[i];
-    if (!std::isfinite(p.z()) || !std::isfinite(nn.x())) continue;
+    if (!Frame::IsValidPoint(p) || !std::isfinite(nn.x())) continue;
     out->valid[i] = 1;
     nx[i] = nn.x(), ny[i] = nn.y(), nz[i] = nn.z();
     weight[i] = 1.0f;

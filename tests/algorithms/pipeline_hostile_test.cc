@@ -42,6 +42,13 @@ TEST_P(PipelineHostileTest, CleanResultOrClearError) {
     const Frame frame = spec.make();
     PipelineResult r;
     const Status s = SurfelGraspPipeline().Run(frame, MethodOptions{}, &r);
+    if (spec.no_valid_point) {
+      EXPECT_EQ(frame.CountValid(), 0u);
+      ASSERT_FALSE(s.ok());
+      EXPECT_NE(s.message().find("no valid point"), std::string::npos)
+          << s.message();
+      return;
+    }
     if (s.ok()) {
       ExpectCleanResult(frame, r);
     } else {

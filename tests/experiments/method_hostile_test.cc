@@ -23,14 +23,22 @@ class MethodHostileTest : public ::testing::TestWithParam<Param> {};
 TEST_P(MethodHostileTest, CleanResultOrClearError) {
   const auto& [method_name, frame_name] = GetParam();
   Frame frame;
+  bool no_valid_point = false;
   for (const auto& spec : testing::HostileFrameSpecs(false)) {
-    if (spec.name == frame_name) frame = spec.make();
+    if (spec.name != frame_name) continue;
+    frame = spec.make();
+    no_valid_point = spec.no_valid_point;
   }
   ASSERT_FALSE(frame.id.empty());
   std::unique_ptr<Method> method;
   ASSERT_TRUE(CreateMethod(method_name, &method).ok());
   PipelineResult r;
   const Status s = method->Run(frame, RunOptions{}, &r);
+  // No valid point (e.g. NaN x with finite z everywhere): a failed Status,
+  // never a result computed from the finite depths.
+  if (no_valid_point) {
+    EXPECT_FALSE(s.ok());
+  }
   if (!s.ok()) {
     EXPECT_FALSE(s.message().empty());
     return;

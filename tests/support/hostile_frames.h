@@ -64,13 +64,28 @@ struct HostileFrameSpec {
   // turns a point with any non-finite coordinate into an invalid pixel, so
   // such frames only reach the methods directly.
   bool survives_pcd = true;
+  // True when no point of the frame is valid (x, y and z all finite): every
+  // method must then fail with a Status (the conformance contract), and
+  // `process` must exit 1.
+  bool no_valid_point = false;
 };
 
 inline std::vector<HostileFrameSpec> HostileFrameSpecs(
     bool include_large = true) {
   using namespace hostile_internal;
   std::vector<HostileFrameSpec> out;
-  out.push_back({"all_nan", [] { return Frame::Allocate("all_nan", 64, 48); }});
+  out.push_back({"all_nan", [] { return Frame::Allocate("all_nan", 64, 48); },
+                 true, true});
+  // Finite depth everywhere, NaN x everywhere: no valid point (DESIGN §2),
+  // although a z-only validity test would see a whole scene. The PCD
+  // reader turns these points invalid too, so `process` sees the same.
+  out.push_back({"nan_x_finite_z",
+                 [] {
+                   Frame f = Scene("nan_x_finite_z", 160, 120);
+                   for (auto& p : f.points) p.x() = kNaN;
+                   return f;
+                 },
+                 true, true});
   out.push_back({"one_valid_point", [] {
                    Frame f = Frame::Allocate("one_valid_point", 64, 48);
                    f.points[48 / 2 * 64 + 32] = {0.0f, 0.0f, 1.0f};
@@ -92,7 +107,8 @@ inline std::vector<HostileFrameSpec> HostileFrameSpecs(
                    u.width = static_cast<int>(u.points.size());
                    return u;
                  }});
-  // Valid depth, NaN x or y: Frame::IsValid (z only) calls these valid.
+  // Valid depth, NaN x or y on every third valid point: invalid points
+  // (Frame::IsValid) amid valid ones.
   out.push_back({"nan_xy_coordinates",
                  [] {
                    Frame f = Scene("nan_xy_coordinates", 160, 120);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace sg {
@@ -24,6 +25,28 @@ TEST(FrameTest, CountValidCountsFinitePoints) {
   EXPECT_TRUE(f.IsValid(1));
   f.colors.pop_back();
   EXPECT_FALSE(f.IsConsistent());
+}
+
+// DESIGN §2: a point with any non-finite coordinate is invalid, not only
+// one with a non-finite depth.
+TEST(FrameTest, AnyNonFiniteCoordinateMakesThePointInvalid) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  Frame f = Frame::Allocate("f", 3, 2);
+  f.points[0] = {nan, 0.0f, 1.0f};
+  f.points[1] = {0.0f, inf, 1.0f};
+  f.points[2] = {-inf, 0.0f, 1.0f};
+  f.points[3] = {0.0f, 0.0f, inf};
+  f.points[4] = {0.1f, -0.1f, 0.8f};
+  EXPECT_FALSE(f.IsValid(0));
+  EXPECT_FALSE(f.IsValid(1));
+  EXPECT_FALSE(f.IsValid(2));
+  EXPECT_FALSE(f.IsValid(3));
+  EXPECT_TRUE(f.IsValid(4));
+  EXPECT_FALSE(f.IsValid(5));
+  EXPECT_EQ(f.CountValid(), 1u);
+  EXPECT_FALSE(Frame::IsValidPoint({0.0f, nan, 2.0f}));
+  EXPECT_TRUE(Frame::IsValidPoint({0.0f, 0.0f, -1.0f}));  // finite, if odd
 }
 
 TEST(CameraIntrinsicsTest, BackProjectInvertsProject) {

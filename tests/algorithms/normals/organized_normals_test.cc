@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "tests/support/analytic_scene.h"
 
@@ -92,6 +93,29 @@ TEST(OrganizedNormalsTest, SparseAndInvalidPixelsHaveNaNNormals) {
   ASSERT_TRUE(EstimateOrganizedNormals(frame, {}, &normals).ok());
   EXPECT_EQ(normals.CountValid(), 0u);
   EXPECT_TRUE(std::isnan(normals.curvature[1]));
+}
+
+// A point with a NaN x (or infinite y) beside a finite depth is invalid
+// (Frame::IsValid): it gets no normal, and it must not poison the integral
+// images, so that every other pixel of the plane keeps its exact normal.
+TEST(OrganizedNormalsTest, NonFiniteXOrYIsAnInvalidPixelNotAPoisonedWindow) {
+  const Eigen::Vector3f n = Eigen::Vector3f(-0.2f, 0.1f, -1.0f).normalized();
+  Scene scene;
+  scene.planes.push_back({{0, 0, 0.8f}, n, 1, {100, 100, 100}});
+  Frame frame = RenderScene(scene, 64, 48);
+  const std::size_t bad_x = 20 * 64 + 10, bad_y = 30 * 64 + 40;
+  frame.points[bad_x].x() = std::numeric_limits<float>::quiet_NaN();
+  frame.points[bad_y].y() = std::numeric_limits<float>::infinity();
+  NormalImage normals;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, {}, &normals).ok());
+  EXPECT_FALSE(normals.IsValid(bad_x));
+  EXPECT_FALSE(normals.IsValid(bad_y));
+  EXPECT_EQ(normals.CountValid(), frame.size() - 2);
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (i == bad_x || i == bad_y) continue;
+    ASSERT_TRUE(normals.IsValid(i)) << i;
+    EXPECT_LT(AngleDeg(normals.normals[i], n), 0.1f) << i;
+  }
 }
 
 TEST(OrganizedNormalsTest, RejectsBadOptionsAndInconsistentFrames) {

@@ -48,7 +48,12 @@ testing::CliResult RunLimited(const std::vector<std::string>& args,
                               const testing::ScratchDir& dir) {
   std::string command = "timeout -s KILL " + std::to_string(kTimeLimitS) +
                         " " + testing::ShellQuote(SG_CLI_BINARY);
-  for (const std::string& a : args) command += " " + testing::ShellQuote(a);
+  // Appended piecewise: GCC 12 reports a false -Wrestrict for
+  // "literal" + std::string&& here (GCC bug 105651).
+  for (const std::string& a : args) {
+    command += ' ';
+    command += testing::ShellQuote(a);
+  }
   const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
   command += " >" + testing::ShellQuote(out) + " 2>" + testing::ShellQuote(err);
   const int status = std::system(command.c_str());
@@ -69,8 +74,11 @@ class ProcessHostileTest : public ::testing::TestWithParam<Param> {};
 TEST_P(ProcessHostileTest, CleanResultOrClearError) {
   const auto& [method, frame_name] = GetParam();
   Frame frame;
+  bool no_valid_point = false;
   for (const auto& spec : testing::HostileFrameSpecs()) {
-    if (spec.name == frame_name) frame = spec.make();
+    if (spec.name != frame_name) continue;
+    frame = spec.make();
+    no_valid_point = spec.no_valid_point;
   }
   ASSERT_FALSE(frame.id.empty());
   testing::ScratchDir dir;
@@ -81,6 +89,9 @@ TEST_P(ProcessHostileTest, CleanResultOrClearError) {
       {"process", input, "--out", out, "--method", method}, dir);
   ASSERT_NE(r.exit_code, -1) << "crashed or exceeded " << kTimeLimitS
                              << " s; stderr: " << r.err;
+  if (no_valid_point) {
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+  }
   if (r.exit_code == 0) {
     EXPECT_EQ(r.err, "");
     for (const char* name : {"surfels.png", "objects.png", "grasps.json",
