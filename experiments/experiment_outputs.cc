@@ -238,10 +238,18 @@ Status FinalizeExperiment(const std::string& out_dir,
   std::vector<std::vector<AggregateRow>> rows(runs.size());
   std::vector<std::size_t> failed(runs.size(), 0);
   std::size_t finished = 0, failed_total = 0;
+  // Temporaries of a killed run (kill -9 or a second Ctrl-C): derived
+  // files, run.json, a generated dataset or a merged frame half-built
+  // under a temporary name. Frame directories are swept by
+  // ReadFrameRecords.
+  RemoveTemporaries(out_dir);
+  RemoveTemporaries((fs::path(out_dir) / "_generated").string());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const std::string dir = (fs::path(out_dir) / runs[i].run).string();
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
+    RemoveTemporaries(dir);
+    RemoveTemporaries((fs::path(dir) / "frames").string());
     std::vector<FrameRecord> records;
     SG_RETURN_IF_ERROR(ReadFrameRecords(dir, &records));
     for (const FrameRecord& r : records) failed[i] += !r.ok;

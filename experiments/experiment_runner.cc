@@ -1,14 +1,15 @@
 #include "experiments/experiment_runner.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "experiments/experiment_outputs.h"
 #include "experiments/frame_task.h"
@@ -73,38 +74,63 @@ struct Counters {
   std::mutex log_mutex;
 };
 
+// One work item; a failure to write its files is counted and logged.
+void RunItem(const ExperimentConfig& config, const ExperimentPlan& plan,
+             const WorkItem& item, const ExperimentRunOptions& o,
+             std::ostream& log, Progress* progress, Counters* counters) {
+  const RunPlan& run = plan.runs[item.run];
+  const std::string run_dir = (fs::path(o.out_dir) / run.dir_name).string();
+  FrameRecord record;
+  Status s;
+  try {
+    s = RunFrameTask(config, plan, item, run_dir, &record);
+  } catch (const std::exception& e) {  // e.g. bad_alloc while writing
+    s = InternalError(std::string("uncaught exception: ") + e.what());
+  }
+  if (!s.ok()) {
+    ++counters->write_errors;
+    std::lock_guard<std::mutex> lock(counters->log_mutex);
+    log << "error: " << run.dir_name << ": " << s.ToString() << "\n";
+    return;
+  }
+  ++counters->ran;
+  if (!record.ok) ++counters->failed;
+  progress->Done(run.dir_name + "/" + record.frame, record.ok, record.time_ms);
+}
+
+// `jobs` threads (the caller and jobs - 1 more) take the next item from a
+// shared counter until none is left or a stop is requested. Plain threads
+// rather than a TBB arena: an item is a whole frame (tens of ms to
+// seconds), so work stealing buys nothing, and ThreadSanitizer
+// (`./run test --tsan`) sees every synchronization of std::thread, while
+// Debian's uninstrumented libtbb hides its own — TSan would flag the
+// hand-over of items as races, and suppressing those would hide real races
+// in the items too.
 void RunItems(const ExperimentConfig& config, const ExperimentPlan& plan,
               const std::vector<WorkItem>& pending,
               const ExperimentRunOptions& o, std::ostream& log,
               Counters* counters) {
   Progress progress(pending.size(), o.progress, stderr);
-  tbb::task_arena arena(o.jobs);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, pending.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            if (g_stop.load()) return;
-            const WorkItem& item = pending[k];
-            const RunPlan& run = plan.runs[item.run];
-            const std::string run_dir =
-                (fs::path(o.out_dir) / run.dir_name).string();
-            FrameRecord record;
-            const Status s = RunFrameTask(config, plan, item, run_dir, &record);
-            if (!s.ok()) {
-              ++counters->write_errors;
-              std::lock_guard<std::mutex> lock(counters->log_mutex);
-              log << "error: " << run.dir_name << ": " << s.ToString() << "\n";
-              continue;
-            }
-            ++counters->ran;
-            if (!record.ok) ++counters->failed;
-            progress.Done(run.dir_name + "/" + record.frame, record.ok,
-                          record.time_ms);
-          }
-        },
-        tbb::simple_partitioner());
-  });
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    while (!g_stop.load()) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= pending.size()) return;
+      RunItem(config, plan, pending[k], o, log, &progress, counters);
+    }
+  };
+  const std::size_t threads =
+      std::min(static_cast<std::size_t>(o.jobs), pending.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {  // no more threads: fewer workers,
+      break;                              // the same results
+    }
+  }
+  work();
+  for (std::thread& t : pool) t.join();
   progress.Finish();
 }
 

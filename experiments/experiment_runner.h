@@ -1,7 +1,7 @@
 // `surfelgrasp experiment CONFIG --out DIR`: runs every (run, frame) work
-// item of an experiment plan (this shard's slice) on a TBB arena of
-// `jobs` threads, writes each frame's files and result.json as it
-// finishes, then recomputes the derived files (RESULTS_FORMAT.md).
+// item of an experiment plan (this shard's slice) on `jobs` threads,
+// writes each frame's files and result.json as it finishes, then
+// recomputes the derived files (RESULTS_FORMAT.md).
 //
 // Resumable: items whose result.json exists are skipped. Interruptible:
 // RequestExperimentStop() (the CLI's SIGINT/SIGTERM handler) makes workers

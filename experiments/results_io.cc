@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +113,24 @@ Status WriteFileAtomic(const std::string& path, const std::string& contents) {
     }
   }
   return RenameInto(tmp, path);
+}
+
+bool IsTemporaryName(const std::string& name) {
+  if (name.size() < 6 || name[0] != '.') return false;
+  const std::size_t at = name.rfind(".tmp");
+  return at != std::string::npos && at > 0 && at + 4 < name.size() &&
+         std::isdigit(static_cast<unsigned char>(name[at + 4]));
+}
+
+int RemoveTemporaries(const std::string& dir) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!IsTemporaryName(entry.path().filename().string())) continue;
+    std::error_code remove_ec;
+    if (fs::remove_all(entry.path(), remove_ec) > 0) ++removed;
+  }
+  return removed;
 }
 
 Status WriteLabelPngAtomic(const std::string& path, const LabelImage& labels) {

@@ -49,8 +49,18 @@ struct RunInfo {
 };
 std::string ReportJson(const RunInfo& info, const PipelineResult& result);
 
-// Writes `contents` to `path` atomically.
+// Writes `contents` to `path` atomically: to a temporary name beside it
+// (".<stem>.tmp<pid><extension>"), then renamed over `path`, so a reader —
+// or a run resumed after kill -9 — sees the old file or the whole new one,
+// never a part.
 Status WriteFileAtomic(const std::string& path, const std::string& contents);
+// Whether a file or directory name is such a temporary (also the dataset
+// and frame directories that `experiment` and `merge` build under a
+// temporary name: ".<name>.tmp<pid>").
+bool IsTemporaryName(const std::string& name);
+// Removes the temporaries directly inside `dir` (files and directories),
+// left there by a killed run; returns how many. A missing `dir` is fine.
+int RemoveTemporaries(const std::string& dir);
 // The 16-bit label PNG, atomically.
 Status WriteLabelPngAtomic(const std::string& path, const LabelImage& labels);
 // overlay.png: frame colours, object boundaries (a colour per object; the

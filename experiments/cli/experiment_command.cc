@@ -1,6 +1,9 @@
 // `surfelgrasp experiment CONFIG --out DIR [--jobs N] [--shard i/N] ...`
 // (experiments/RESULTS_FORMAT.md): datasets x methods x sweeps over frames
 // in parallel, resumable, with per-frame results and aggregates.
+#include <signal.h>
+
+#include <atomic>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -24,16 +27,38 @@ struct ExperimentArgs {
 constexpr const char* kFooter =
     "The config format and every output file are described in "
     "experiments/RESULTS_FORMAT.md. A rerun with the same --out skips "
-    "finished frames; Ctrl-C stops after the frames in flight (exit 130). "
-    "A dataset whose root is missing falls back to generated data of the "
-    "same kind (said on stderr and in the results). Exit codes: 0 success "
-    "(also when some frames failed: they are recorded), 1 failure (bad "
-    "config, unknown method, unwritable --out), 2 usage error, 130 "
-    "interrupted.";
+    "finished frames; Ctrl-C (SIGINT) or SIGTERM starts no new frame, "
+    "finishes those in flight, writes the tables and exits 128 + the signal "
+    "number (130, 143); a second signal stops at once. A dataset whose root "
+    "is missing falls back to generated data of the same kind (said on "
+    "stderr and in the results). Exit codes: 0 success (also when some "
+    "frames failed: they are recorded), 1 failure (bad config, unknown "
+    "method, unwritable --out), 2 usage error, 130 interrupted by SIGINT, "
+    "143 by SIGTERM.";
 
-extern "C" void OnExperimentInterrupt(int signal_number) {
+// The first SIGINT / SIGTERM received (0 = none). Lock-free, so that the
+// handler may set it.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void OnExperimentSignal(int signal_number) {
+  int none = 0;
+  g_stop_signal.compare_exchange_strong(none, signal_number);
   experiments::RequestExperimentStop();
-  std::signal(signal_number, SIG_DFL);  // a second Ctrl-C stops at once
+}
+
+// SA_RESETHAND: the handler runs once per signal, a second Ctrl-C kills at
+// once (its files are finished by a rerun). SA_RESTART: I/O in flight
+// (result files, logs) is not cut short by EINTR. The handlers stay until
+// the process exits, so a signal at any moment after this call gives the
+// same exit code: 128 + signal, as a death by the signal would.
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnExperimentSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND | SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
 }
 
 int RunExperimentCommand(ExperimentArgs& a) {
@@ -44,16 +69,16 @@ int RunExperimentCommand(ExperimentArgs& a) {
   }
   if (a.no_progress) a.run.progress = experiments::ProgressStyle::kOff;
   a.run.config_path = a.config;
+  // Before any work: a signal while the config is read or the plan made
+  // (dataset generation) still ends in a clean stop.
+  experiments::ResetExperimentStop();
+  g_stop_signal.store(0);
+  InstallStopHandlers();
   experiments::ExperimentConfig config;
   Status status = experiments::ReadExperimentConfig(a.config, &config);
   if (!status.ok()) return Fail(status.ToString());
-  experiments::ResetExperimentStop();
-  std::signal(SIGINT, OnExperimentInterrupt);
-  std::signal(SIGTERM, OnExperimentInterrupt);
   experiments::ExperimentRunSummary s;
   status = experiments::RunExperiment(config, a.run, std::cerr, &s);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   if (!status.ok()) return Fail(status.ToString());
   std::cout << "experiment " << config.name << " (shard " << a.shard
             << "): " << s.items << " frame runs, " << s.skipped
@@ -62,9 +87,13 @@ int RunExperimentCommand(ExperimentArgs& a) {
             << experiments::Progress::FormatDuration(s.wall_ms / 1000)
             << "\n  results: " << a.run.out_dir
             << "\n  summary: " << a.run.out_dir << "/summary.csv\n";
-  if (s.interrupted) {
-    std::cerr << "interrupted: rerun the same command to finish\n";
-    return 130;
+  // A signal that came after the last frame still reports the stop.
+  const int signal_number = g_stop_signal.load();
+  if (s.interrupted || signal_number != 0) {
+    std::cerr << "interrupted"
+              << (signal_number == SIGTERM ? " (SIGTERM)" : " (SIGINT)")
+              << ": rerun the same command to finish\n";
+    return 128 + (signal_number != 0 ? signal_number : SIGINT);
   }
   return 0;
 }

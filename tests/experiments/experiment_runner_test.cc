@@ -124,6 +124,11 @@ TEST_F(ExperimentRunnerTest, JobsResumeAndShardsGiveTheSameResults) {
   Run("serial", 1);
   Run("parallel", 4);
   ExpectSameResults("serial", "parallel");
+  // As many threads as work items: every item on a thread of its own
+  // (under TSan, `./run test --tsan`, the check that the runner is race
+  // free).
+  Run("parallel8", 8);
+  ExpectSameResults("serial", "parallel8");
 
   // A simulated kill -9: one frame lost its result.json and holds a
   // half-written label image and a temporary file; derived files are gone.

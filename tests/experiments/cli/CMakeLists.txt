@@ -4,6 +4,7 @@ sg_add_test(cli_tests
   SOURCES
     demo_command_test.cc
     experiment_command_test.cc
+    experiment_interrupt_test.cc
     info_command_test.cc
     main_test.cc
     process_command_test.cc
