@@ -7,9 +7,11 @@
 // "The same results": every file of the two trees, byte for byte, except
 // the timing fields (RESULTS_FORMAT.md §7: `*_ms` keys of the JSON files,
 // `*_ms` columns of frames.csv, the time_ms / cpu_ms rows of the
-// aggregates) — they measure the machine, not the method; everything else
-// is a function of config, data and code, so a resumed or parallel run
-// that differs anywhere else has lost, duplicated or mixed up a frame.
+// aggregates) and the invocation's provenance (experiment.json's jobs, the
+// git revision) — they describe the machine and the call, not the method;
+// everything else is a function of config, data and code, so a resumed or
+// parallel run that differs anywhere else has lost, duplicated or mixed up
+// a frame.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -180,8 +182,12 @@ std::string WithoutTimings(const std::string& relative, std::string text,
     // result.json / experiment.json: one "..._ms" key per line;
     // aggregate.json: one row object per line, named by its metric.
     if (line.find("_ms\": ") != std::string::npos) continue;
-    // experiment.json's "jobs" records the invocation, not a result.
+    // experiment.json's "jobs" records the invocation, not a result; the
+    // git revision is read from the source tree when a run starts (a commit
+    // during the test would change it).
     if (line.rfind("  \"jobs\": ", 0) == 0) continue;
+    if (line.rfind("  \"git_revision\": ", 0) == 0) continue;
+    if (line.rfind("  \"git_dirty\": ", 0) == 0) continue;
     if (line.find("\"metric\": \"time_ms\"") != std::string::npos ||
         line.find("\"metric\": \"cpu_ms\"") != std::string::npos)
       continue;
