@@ -45,7 +45,8 @@ __attribute__((target_clones("avx2", "default"))) void BuildIntegralRow(
   std::int32_t edge_row = 0;
   for (int u = 0; u < w; ++u) {
     const Eigen::Vector3f& q = p[u];
-    const bool valid = std::isfinite(q.z());
+    // One non-finite x or y would poison every later sum of the integral.
+    const bool valid = Frame::IsValidPoint(q);
     const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
     r0 += Double4{valid ? 1.0 : 0.0, x, y, z};
     r1 += Double4{x * x, x * y, x * z, y * y};
@@ -145,7 +146,7 @@ __attribute__((target_clones("avx2", "default"))) void WindowCovariances(
   for (int u = 0; u < w; ++u) {
     has[u] = 0.0f;
     const float z = p[u].z();
-    if (!std::isfinite(z)) continue;
+    if (!Frame::IsValidPoint(p[u])) continue;
     // round-half-up of a positive value (= lround here), without the libm
     // call per pixel.
     int half = static_cast<int>(g.radius_px_at_1m / z + 0.5f);

@@ -91,7 +91,8 @@ __attribute__((target_clones("avx2", "default"))) void SoaNormalsAndGamma(
   for (std::size_t i = 0; i < n; ++i) {
     const float px = points[i].x(), py = points[i].y(), pz = points[i].z();
     const float qx = normals[i].x(), qy = normals[i].y(), qz = normals[i].z();
-    const bool ok = std::isfinite(pz) && std::isfinite(qx);
+    const bool ok = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) &&
+                    std::isfinite(qx);
     const float cosine = (qx * px + (qy * py + qz * pz)) /
                          std::sqrt(px * px + (py * py + pz * pz));  // as Eigen's dot, norm;
     gamma[i] = ok ? FastAcos(cosine) : kNaN;
