@@ -3,6 +3,10 @@
 #include <cstdio>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "algorithms/grasping/surfel_grasp_selector.h"
 #include "algorithms/surfels/surfel_segmenter.h"
 
@@ -51,6 +55,16 @@ Status SurfelGraspPipeline::Run(const Frame& frame,
     result->grasp_message = selector.last_stats().message;
   }
   return Status::Ok();
+}
+
+void KeepFreedMemoryForReuse() {
+#if defined(__GLIBC__)
+  // Fixed thresholds also switch off glibc's dynamic adjustment: blocks up
+  // to 512 MB come from the heap, and the heap top is returned to the OS
+  // only beyond 1 GB free.
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 }
 
 }  // namespace sg

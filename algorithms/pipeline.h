@@ -75,4 +75,13 @@ class SurfelGraspPipeline {
              PipelineResult* result) const;
 };
 
+// For programs that run the method frame after frame (CLI, benchmarks):
+// process-wide, keeps freed heap memory for reuse instead of returning it
+// to the OS. Each frame allocates and frees tens of MB of per-pixel buffers;
+// from 1280x960 on they exceed glibc's dynamic mmap / trim limits, so every
+// frame's memory was unmapped and page-faulted in again by the next one
+// (~15 000 faults per 1280x960 run). Peak memory is unchanged. A no-op
+// outside glibc. Call once, before the first frame.
+void KeepFreedMemoryForReuse();
+
 }  // namespace sg

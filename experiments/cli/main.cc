@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "algorithms/core/version.h"
+#include "algorithms/pipeline.h"
 #include "datasets/pcl_console.h"
 #include "experiments/cli/commands.h"
 
@@ -24,6 +25,7 @@ int Fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   sg::QuietPclConsole();  // one line on stderr per failure, not PCL's chatter
+  sg::KeepFreedMemoryForReuse();  // frame after frame without re-faulting
   CLI::App app{
       "surfelgrasp: model-free segmentation and grasp selection of unknown "
       "stacked objects from single organized RGB-D frames.",
