@@ -47,6 +47,8 @@ void AddCeresFields(std::vector<OptionField>* t) {
   t->push_back(Num("refinement.ceres.max_shift_px",
                    SG_METHOD_OPT(surfels.refinement.ceres.max_shift_px), 1,
                    100));
+  t->push_back(Bool("refinement.ceres.restrict_later_rounds",
+                    SG_METHOD_OPT(surfels.refinement.ceres.restrict_later_rounds)));
   t->push_back(Num("refinement.ceres.max_fit_points",
                    SG_METHOD_OPT(surfels.refinement.ceres.max_fit_points), 6,
                    100000));

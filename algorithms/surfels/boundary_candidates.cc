@@ -32,14 +32,17 @@ int BoundaryCandidates::Find(const LabelImage& labels, int u, int v, Label own,
       if (uu < 0 || uu >= w) continue;
       const std::size_t j = labels.Index(uu, vv);
       const Label l = labels[j];
-      if (l == kUnlabeled || n == kMaxCandidates) continue;
+      if (l == own || l == kUnlabeled) continue;
       if (excluded != nullptr && excluded[l]) continue;
       bool known = false;
       for (int c = 0; c < n && !known; ++c) known = cand[c] == l;
       if (known) continue;
       const float t =
           std::max(adjacency_m_, patch_px_[(dv + r) * (2 * r + 1) + du + r] * footprint + step);
-      if ((frame_.points[j] - p).squaredNorm() < t * t) cand[n++] = l;
+      if ((frame_.points[j] - p).squaredNorm() < t * t) {
+        cand[n++] = l;
+        if (n == kMaxCandidates) return n;
+      }
     }
   }
   return n;

@@ -121,15 +121,21 @@ float RobustRho(RobustLoss loss, float s) {
   return s <= 1.0f ? s : 2.0f * std::sqrt(s) - 1.0f;
 }
 
-float GeometricCost(const SurfaceModel& model, const Eigen::Vector3f& p,
-                    const Eigen::Vector3f& n, float inv_sd,
-                    const CeresRefinementOptions& o) {
+float ScaledSquaredResidual(const SurfaceModel& model, const Eigen::Vector3f& p,
+                            const Eigen::Vector3f& n, float inv_sd,
+                            const CeresRefinementOptions& o) {
   float d;
   Eigen::Vector3f nk;
   model.Evaluate(p, &d, &nk);
   const float rd = d * inv_sd;
   const float rn2 = (nk - n).squaredNorm() / (o.normal_scale_rad * o.normal_scale_rad);
-  return RobustRho(o.loss, rd * rd + rn2);
+  return rd * rd + rn2;
+}
+
+float GeometricCost(const SurfaceModel& model, const Eigen::Vector3f& p,
+                    const Eigen::Vector3f& n, float inv_sd,
+                    const CeresRefinementOptions& o) {
+  return RobustRho(o.loss, ScaledSquaredResidual(model, p, n, inv_sd, o));
 }
 
 struct SurfaceFitter::Impl {

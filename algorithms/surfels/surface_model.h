@@ -49,6 +49,12 @@ struct SurfaceModel {
 // functions with scale 1 define it).
 float RobustRho(RobustLoss loss, float s);
 
+// r_d^2 + |r_n|^2 of one point against a model (squared, in noise
+// scales). inv_sd = 1 / s_d.
+float ScaledSquaredResidual(const SurfaceModel& model, const Eigen::Vector3f& p,
+                            const Eigen::Vector3f& n, float inv_sd,
+                            const CeresRefinementOptions& options);
+
 // rho(r_d^2 + |r_n|^2) of one point against a model. inv_sd = 1 / s_d.
 float GeometricCost(const SurfaceModel& model, const Eigen::Vector3f& p,
                     const Eigen::Vector3f& n, float inv_sd,

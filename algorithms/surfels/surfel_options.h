@@ -65,12 +65,17 @@ struct CeresRefinementOptions {
   int max_rounds = 5;
   // Stop when the total cost E changes by less than epsilon * E (relative),
   // or when a round moves fewer than min_moved_fraction of the boundary
-  // points it examined.
+  // points (all live boundary points at the round's start).
   double epsilon = 1e-3;
   double min_moved_fraction = 0.005;
   // A boundary moves at most this many pixels per round (the reassignment
   // front advances from the boundary breadth-first, one pixel per step).
   int max_shift_px = 4;
+  // Rounds after the first start only from the boundary points the last
+  // round may have changed the decision of: within sigma / 2 pixels of a
+  // point it moved, or with a surfel refit after it in their sigma x sigma
+  // patch (false: from the whole boundary, every round).
+  bool restrict_later_rounds = true;
   // Points per surfel fit (a deterministic stride sample of its points).
   int max_fit_points = 48;
   // A surfel is refit when at least this fraction of its points changed

@@ -37,6 +37,8 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
   EXPECT_FLOAT_EQ(o.refinement().ceres.distance_scale_m, 0.002f);
   ASSERT_TRUE(SetOption("refinement.ceres.inlier_residual", "2.5", &run).ok());
   EXPECT_FLOAT_EQ(o.refinement().ceres.inlier_residual, 2.5f);
+  ASSERT_TRUE(SetOption("refinement.ceres.restrict_later_rounds", "false", &run).ok());
+  EXPECT_FALSE(o.refinement().ceres.restrict_later_rounds);
   ASSERT_TRUE(SetOption("refinement.acceptance", "metropolis", &run).ok());
   EXPECT_EQ(o.refinement().acceptance, AcceptanceRule::kMetropolis);
   ASSERT_TRUE(SetOption("refinement.seed", "18446744073709551615", &run).ok());

@@ -136,6 +136,33 @@ TEST_P(CeresRefinerRecovery, RecoversAMisplacedBoundaryWithinTwoPixels) {
 
 INSTANTIATE_TEST_SUITE_P(BothDirections, CeresRefinerRecovery, ::testing::Values(5, -5));
 
+// Later rounds restricted to the last round's changes (the default) or
+// started from the whole boundary: both recover the boundary, and the
+// restricted sweeps examine no more points after round 1.
+TEST(CeresRefinerTest, RestrictedLaterRoundsRecoverTheBoundaryToo) {
+  BoxFixture fx;
+  const LabelImage misplaced = fx.Misplaced(fx.front, fx.table, 5);
+  std::vector<std::size_t> examined[2];
+  for (const bool restrict : {true, false}) {
+    fx.options.refinement.ceres.restrict_later_rounds = restrict;
+    LabelImage labels = misplaced;
+    CeresRefiner refiner;
+    RefinementSummary summary;
+    ASSERT_TRUE(refiner
+                    .Refine(fx.Input(), &labels, &summary,
+                            [&](const RefinementIteration& it) {
+                              examined[restrict].push_back(it.boundary_points);
+                              return true;
+                            })
+                    .ok());
+    EXPECT_EQ(fx.WrongBeyond(labels, 2), 0u) << restrict << " " << summary.termination;
+  }
+  ASSERT_GE(examined[1].size(), 2u);
+  ASSERT_GE(examined[0].size(), 2u);
+  EXPECT_EQ(examined[1][0], examined[0][0]);
+  EXPECT_LE(examined[1][1], examined[0][1]);
+}
+
 TEST(CeresRefinerTest, FittedPlanesMatchTheGeneratorsPlanesWithinOneDegree) {
   const BoxFixture fx;
   LabelImage labels = fx.Misplaced(fx.front, fx.table, 3);
