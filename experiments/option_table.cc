@@ -247,6 +247,10 @@ void AddGraspFields(std::vector<OptionField>* t) {
   t->push_back(Num("grasping.max_evaluated_per_object",
                    SG_METHOD_OPT(grasping.max_evaluated_per_object), 0,
                    100000000));
+  t->push_back(Choice("grasping.rank_distance",
+                      SG_METHOD_OPT(grasping.rank_distance),
+                      {{"midpoint", GraspRankDistance::kMidpoint},
+                       {"grasp_points", GraspRankDistance::kGraspPoints}}));
   t->push_back(
       Choice("grasping.descriptor_distance",
              SG_METHOD_OPT(grasping.descriptor_distance),
@@ -261,6 +265,9 @@ void AddGraspFields(std::vector<OptionField>* t) {
                     SG_METHOD_OPT(grasping.grasp_support_minor_surfels)));
   t->push_back(Num("grasping.support_protrusion_m",
                    SG_METHOD_OPT(grasping.support_protrusion_m), 0.0f, 1.0f));
+  t->push_back(Num("grasping.protrusion_min_extent_m",
+                   SG_METHOD_OPT(grasping.protrusion_min_extent_m), 0.0f,
+                   100.0f));
   t->push_back(Num("grasping.min_protrusion_pixels",
                    SG_METHOD_OPT(grasping.min_protrusion_pixels), 1, 10000000));
   t->push_back(Bool("run_grasping", SG_METHOD_OPT(run_grasping)));

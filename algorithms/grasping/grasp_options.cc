@@ -75,6 +75,10 @@ bool GraspOptions::IsValid(std::string* why) const {
   if (!(std::isfinite(support_protrusion_m) && support_protrusion_m >= 0.0f)) {
     return Fail(why, "support_protrusion_m must be >= 0");
   }
+  if (!(std::isfinite(protrusion_min_extent_m) &&
+        protrusion_min_extent_m >= 0.0f)) {
+    return Fail(why, "protrusion_min_extent_m must be >= 0");
+  }
   if (min_protrusion_pixels < 1) {
     return Fail(why, "min_protrusion_pixels must be >= 1");
   }
@@ -89,6 +93,8 @@ GraspOptions PaperGraspOptions() {
   o.histogram_bin_m = 0.02f;
   o.descriptor_distance = DescriptorDistance::kEuclidean;
   o.top_grasp_rule = TopGraspRule::kScore;
+  o.rank_distance = GraspRankDistance::kMidpoint;
+  o.protrusion_min_extent_m = 0.0f;
   return o;
 }
 
@@ -101,6 +107,11 @@ GraspOptions CornellGraspOptions() {
   o.top_grasp_rule = TopGraspRule::kNearestImageCentre;
   o.grasp_support_minor_surfels = true;
   o.support_protrusion_m = 0.01f;
+  o.protrusion_min_extent_m = 2.0f * o.max_opening_m;  // 17 cm
+  o.rank_distance = GraspRankDistance::kGraspPoints;
+  // Cornell's labelled rectangles: finger side median 22 px at the objects'
+  // ~0.9 m, i.e. ~3.4 cm (method_notes "Cornell rectangle").
+  o.finger_width_m = 0.03f;
   return o;
 }
 

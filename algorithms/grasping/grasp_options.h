@@ -36,6 +36,20 @@ enum class TopGraspRule {
   kNearestImageCentre,
 };
 
+// What "distance to the mean position of their corresponding surfel"
+// (Sec. 3.3 grasp selection) measures for a hypothesis; the rank key is
+// increasing in it and score = 1 / (1 + key / score_scale_m).
+enum class GraspRankDistance {
+  // |p_m - c|: the midpoint of p_g q_g to the surfel mean c. Every chord
+  // through c ties at 0 (a box's long and short chords alike).
+  kMidpoint,
+  // The grasping points' distance to c, RMS over the two:
+  // sqrt((|p_g - c|^2 + |q_g - c|^2) / 2) = sqrt(|p_m - c|^2 + |p_g q_g|^2 / 4)
+  // (parallelogram law): contacts near the centre of gravity, so among the
+  // chords through c the shortest ranks first.
+  kGraspPoints,
+};
+
 struct GraspOptions {
   // --- Gripper (Sec. 3.3 "two-finger pinch grasps"; d_g(max)) ---
   // Largest finger opening d_g(max), metres. A pair (p_g, q_g) is kept only
@@ -107,8 +121,10 @@ struct GraspOptions {
   // Cornell rectangle: margin added beyond each grasping point along the
   // closing direction, metres (converted to pixels at the grasp depth).
   float rect_margin_m = 0.01f;
-  // Score = 1 / (1 + |p_m - surfel mean| / score_scale_m).
+  // Score = 1 / (1 + rank distance / score_scale_m).
   float score_scale_m = 0.01f;
+  // The rank distance (GraspRankDistance; kMidpoint: |p_m - surfel mean|).
+  GraspRankDistance rank_distance = GraspRankDistance::kMidpoint;
   // Largest number of candidates per object whose descriptor is evaluated
   // (in rank order); 0 = all.
   int max_evaluated_per_object = 0;
@@ -126,6 +142,11 @@ struct GraspOptions {
   // the table's surfel). 0 = off.
   float support_protrusion_m = 0.0f;
   int min_protrusion_pixels = 150;
+  // Not in the paper: with support_protrusion_m > 0, also split the
+  // protrusions off every surfel whose minor in-plane extent
+  // (SurfelMinorExtentM) exceeds this, metres, whichever hypothesis holds
+  // it (a table grouping did not mark as support). 0 = support planes only.
+  float protrusion_min_extent_m = 0.0f;
 
   bool IsValid(std::string* why) const;
 };
@@ -141,7 +162,12 @@ GraspOptions PaperGraspOptions();
 // point), +-4 deg symmetry (noisy Kinect silhouettes), top grasp = nearest
 // the image centre (Cornell centres its one object; a dataset prior, not a
 // rule for stacked scenes), and the support's surfels other than its plane
-// are grasped (grouping absorbs many flat Cornell objects into the support).
+// are grasped (grouping absorbs many flat Cornell objects into the support);
+// regions standing 10 mm above the support plane, or above any surfel wider
+// than 2 x the opening, are grasped as objects; hypotheses are ranked by
+// their grasping points' distance to the surfel mean; 3 cm fingers (the
+// size of Cornell's labelled rectangles). Also measured on generated
+// Cornell-like scenes (method_notes "Session 3").
 GraspOptions CornellGraspOptions();
 
 }  // namespace sg

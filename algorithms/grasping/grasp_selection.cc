@@ -1,6 +1,7 @@
 #include "algorithms/grasping/grasp_selection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
 #include "algorithms/grasping/shape_descriptor.h"
@@ -163,6 +164,14 @@ std::array<Eigen::Vector2f, 4> GraspRectangleFor(
           c + half_len * e + half_h * perp, c - half_len * e + half_h * perp};
 }
 
+float GraspRankDistanceM(const Eigen::Vector3f& p_g, const Eigen::Vector3f& q_g,
+                         const Surfel& surfel, const GraspOptions& options) {
+  const float to_mid = (0.5f * (p_g + q_g) - surfel.centroid_m).norm();
+  if (options.rank_distance == GraspRankDistance::kMidpoint) return to_mid;
+  const float half_width = 0.5f * (q_g - p_g).norm();
+  return std::sqrt(to_mid * to_mid + half_width * half_width);
+}
+
 Grasp MakeGrasp(const SurfelBoundary& boundary, const SymmetricPair& pair,
                 const Surfel& surfel, Label object,
                 const CameraIntrinsics& intrinsics,
@@ -182,7 +191,7 @@ Grasp MakeGrasp(const SurfelBoundary& boundary, const SymmetricPair& pair,
   g.T_camera_gripper.translation() = p_m;
   g.width_m = pair.width_m;
   g.pregrasp_opening_m = options.max_opening_m;
-  const float distance = (p_m - surfel.centroid_m).norm();
+  const float distance = GraspRankDistanceM(g.p_g, g.q_g, surfel, options);
   g.score = 1.0f / (1.0f + distance / options.score_scale_m);
   g.object = object;
   g.surfel = surfel.id;
@@ -266,8 +275,7 @@ Status SelectGrasps(const Frame& frame, const SegmentationResult& input,
                                               *it->second, object.label,
                                               options, &generated, stats));
       for (Grasp& g : generated) {
-        const float d =
-            (0.5f * (g.p_g + g.q_g) - it->second->centroid_m).norm();
+        const float d = GraspRankDistanceM(g.p_g, g.q_g, *it->second, options);
         ranked.push_back({std::move(g), d});
       }
     }

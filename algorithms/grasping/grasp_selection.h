@@ -7,8 +7,9 @@
 //   2. reflection-symmetric pairs that fit the gripper (symmetric_pairs.h),
 //      each a hypothesis G_s = {p_g, q_g, L^r, p_ap} (MakeGrasp);
 // then the object's hypotheses (all its surfels together) are
-//   3. ranked by increasing |p_m - mean of their surfel| (the surfel
-//      centroid), ties kept in generation order;
+//   3. ranked by increasing distance to the mean of their surfel (the
+//      surfel centroid; GraspRankDistance: of p_m, or of the two grasping
+//      points), ties kept in generation order;
 //   4. evaluated in that order with the shape descriptor at both grasping
 //      points (shape_descriptor.h); the first hypothesis whose two points
 //      are both free is the object's grasp.
@@ -28,7 +29,7 @@
 //                     origin p_m; X_camera = T_camera_gripper * X_gripper.
 //                     The pre-grasp pose is the same rotation at p_ap;
 //   width_m           |p_g q_g|;  pregrasp_opening_m = max_opening_m;
-//   score             1 / (1 + |p_m - surfel mean| / score_scale_m);
+//   score             1 / (1 + GraspRankDistanceM / score_scale_m);
 //   pixel_g, pixel_q  the (u, v) pixels of p_g and q_g;
 //   rect_px           Cornell rectangle (GraspRectangleFor).
 #pragma once
@@ -67,6 +68,12 @@ struct GraspSelectionStats {
 std::array<Eigen::Vector2f, 4> GraspRectangleFor(
     const Eigen::Vector2f& pixel_g, const Eigen::Vector2f& pixel_q, float z_m,
     const CameraIntrinsics& intrinsics, const GraspOptions& options);
+
+// The rank distance of the hypothesis (p_g, q_g) on `surfel`
+// (GraspRankDistance): |p_m - c| or sqrt(|p_m - c|^2 + |p_g q_g|^2 / 4), c =
+// the surfel mean; smaller ranks first.
+float GraspRankDistanceM(const Eigen::Vector3f& p_g, const Eigen::Vector3f& q_g,
+                         const Surfel& surfel, const GraspOptions& options);
 
 // Builds the complete Grasp of a symmetric pair of `boundary` (a boundary
 // of `surfel`, which belongs to `object`).

@@ -1,6 +1,8 @@
 #include "algorithms/grasping/support_protrusions.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -54,7 +56,66 @@ void AddRegion(const Frame& frame, const std::vector<std::uint32_t>& pixels,
   out->objects.push_back(std::move(h));
 }
 
+// Splits the regions of `plane` (a surfel of `owner`) standing more than
+// support_protrusion_m above its plane off as surfels of their own.
+void SplitPlane(const Frame& frame, const Surfel& plane,
+                const ObjectHypothesis& owner, const GraspOptions& options,
+                SegmentationResult* out, int* count) {
+  Eigen::Vector3f n;
+  float d = 0.0f;
+  if (!CameraFacingPlane(plane, &n, &d)) return;
+  cv::Mat mask(frame.height, frame.width, CV_8U, cv::Scalar(0));
+  for (std::uint32_t i : plane.pixels) {
+    if (frame.IsValid(i) &&
+        n.dot(frame.points[i]) + d > options.support_protrusion_m) {
+      mask.data[i] = 255;
+    }
+  }
+  // An opening drops the isolated noisy pixels of the plane.
+  cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  cv::Mat components;
+  const int k = cv::connectedComponents(mask, components, 8, CV_32S);
+  std::vector<std::vector<std::uint32_t>> regions(k);
+  for (std::uint32_t i : plane.pixels) {
+    const int c = components.ptr<int>()[i];
+    if (c > 0) regions[c].push_back(i);
+  }
+  for (int c = 1; c < k; ++c) {
+    if (static_cast<int>(regions[c].size()) < options.min_protrusion_pixels)
+      continue;
+    AddRegion(frame, regions[c], n, owner, out);
+    if (count != nullptr) ++*count;
+  }
+}
+
 }  // namespace
+
+float SurfelMinorExtentM(const Frame& frame, const Surfel& surfel) {
+  // Every k-th valid pixel, at most ~2000 points: the extent, not the
+  // exact moments, is needed.
+  const std::size_t step =
+      std::max<std::size_t>(1, surfel.pixels.size() / 2000);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  double n = 0.0;
+  for (std::size_t k = 0; k < surfel.pixels.size(); k += step) {
+    const std::uint32_t i = surfel.pixels[k];
+    if (i >= frame.size() || !frame.IsValid(i)) continue;
+    const Eigen::Vector3d p = frame.points[i].cast<double>();
+    sum += p;
+    outer += p * p.transpose();
+    n += 1.0;
+  }
+  if (n < 3.0) return 0.0f;
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Matrix3d cov = outer / n - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  // Ascending eigenvalues: [1] is the minor in-plane axis. A uniform
+  // distribution over a width w has variance w^2 / 12.
+  return static_cast<float>(
+      std::sqrt(12.0 * std::max(0.0, eig.eigenvalues()[1])));
+}
 
 Status SplitSupportProtrusions(const Frame& frame,
                                const SegmentationResult& seg,
@@ -72,39 +133,25 @@ Status SplitSupportProtrusions(const Frame& frame,
   std::unordered_map<Label, const Surfel*> by_id;
   for (const Surfel& s : seg.surfels) by_id[s.id] = &s;
   for (const ObjectHypothesis& o : seg.objects) {
-    if (!o.is_support) continue;
-    const Surfel* plane = nullptr;
+    const Surfel* plane = nullptr;  // the support's plane: its largest surfel
+    if (o.is_support) {
+      for (Label id : o.surfels) {
+        const auto it = by_id.find(id);
+        if (it == by_id.end()) continue;
+        if (plane == nullptr ||
+            it->second->pixels.size() > plane->pixels.size())
+          plane = it->second;
+      }
+      if (plane != nullptr) SplitPlane(frame, *plane, o, options, out, count);
+    }
+    if (options.protrusion_min_extent_m <= 0.0f) continue;
     for (Label id : o.surfels) {
       const auto it = by_id.find(id);
-      if (it == by_id.end()) continue;
-      if (plane == nullptr || it->second->pixels.size() > plane->pixels.size())
-        plane = it->second;
-    }
-    Eigen::Vector3f n;
-    float d = 0.0f;
-    if (plane == nullptr || !CameraFacingPlane(*plane, &n, &d)) continue;
-    cv::Mat mask(frame.height, frame.width, CV_8U, cv::Scalar(0));
-    for (std::uint32_t i : plane->pixels) {
-      if (frame.IsValid(i) &&
-          n.dot(frame.points[i]) + d > options.support_protrusion_m) {
-        mask.data[i] = 255;
+      if (it == by_id.end() || it->second == plane) continue;
+      if (SurfelMinorExtentM(frame, *it->second) >
+          options.protrusion_min_extent_m) {
+        SplitPlane(frame, *it->second, o, options, out, count);
       }
-    }
-    // An opening drops the isolated noisy pixels of the plane.
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                     cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-    cv::Mat components;
-    const int k = cv::connectedComponents(mask, components, 8, CV_32S);
-    std::vector<std::vector<std::uint32_t>> regions(k);
-    for (std::uint32_t i : plane->pixels) {
-      const int c = components.ptr<int>()[i];
-      if (c > 0) regions[c].push_back(i);
-    }
-    for (int c = 1; c < k; ++c) {
-      if (static_cast<int>(regions[c].size()) < options.min_protrusion_pixels)
-        continue;
-      AddRegion(frame, regions[c], n, o, out);
-      if (count != nullptr) ++*count;
     }
   }
   return Status::Ok();

@@ -11,6 +11,13 @@
 // object of the support hypothesis (label kept, is_support false), the way
 // grasp_support_minor_surfels treats the support's other surfels. Its normal
 // is the plane's normal (a top surface; n_pm of Sec. 3.3).
+// With protrusion_min_extent_m > 0 the same split is also applied to every
+// other surfel (of any hypothesis, support or not) whose minor in-plane
+// extent exceeds it: a surfel wider than the gripper can open in every
+// direction cannot be pinch-grasped across, and when grouping did not mark
+// the table as support (or the surfel stage left table and object in one
+// surfel) the object is only found as such a protrusion; the new objects
+// keep the owning hypothesis' label.
 #pragma once
 
 #include "algorithms/core/frame.h"
@@ -19,6 +26,11 @@
 #include "algorithms/grasping/grasp_options.h"
 
 namespace sg {
+
+// Minor in-plane extent of a surfel, metres: sqrt(12 lambda_2), lambda_2 the
+// middle eigenvalue of its points' covariance (every valid pixel, thinned to
+// ~2000): the full width of a uniform strip of that variance.
+float SurfelMinorExtentM(const Frame& frame, const Surfel& surfel);
 
 // Writes into *out a copy of `seg` with the protrusions split off the
 // support planes (surfel labels MaxLabel()+1, ...; the new surfels appended

@@ -5,7 +5,9 @@
 # method runs with the Cornell settings of CornellGraspOptions()
 # (algorithms/grasping/grasp_options.h: +-4 deg symmetry, 10 mm collision
 # threshold and bins, the top grasp nearest the image centre, minor support
-# surfels and 10 mm support protrusions grasped); grasp-pca, grasp-top and grasp-antipodal replace its
+# surfels and 10 mm protrusions of the support or of surfels wider than
+# 17 cm grasped, ranking by the grasping points' distance to the surfel
+# mean, 3 cm fingers); grasp-pca, grasp-top and grasp-antipodal replace its
 # grasp selection (segmentation by the paper's method).
 name: table3_cornell
 description: "Table 3: Cornell grasp selection, point / orientation / rectangle metrics (5 image-wise folds)"
@@ -24,6 +26,9 @@ methods:
       grasping.top_grasp_rule: nearest_image_centre
       grasping.grasp_support_minor_surfels: true
       grasping.support_protrusion_m: 0.01
+      grasping.protrusion_min_extent_m: 0.17
+      grasping.rank_distance: grasp_points
+      grasping.finger_width_m: 0.03
   - name: grasp-pca
   - name: grasp-top
   - name: grasp-antipodal

@@ -157,6 +157,25 @@ void MaybePrint(const Frame& frame, const PipelineResult& r,
       "%d\n",
       frame.id.c_str(), r.grasps.size(), score.center_distance_px,
       score.point_correct, score.orientation_correct, score.rectangle_correct);
+  if (!r.grasps.empty()) {
+    const GraspRectangle top = eval::ToGraspRectangle(r.grasps.front());
+    const Eigen::Vector2f c = top.Center();
+    std::printf(
+        "  top grasp: object %d surfel %d centre %.0f,%.0f angle %.0f deg "
+        "opening %.0f px finger %.0f px width %.1f mm best IoU %.2f\n",
+        r.grasps.front().object, r.grasps.front().surfel, c.x(), c.y(),
+        top.AngleRad() * 57.29578f, top.OpeningPx(), top.FingerPx(),
+        1e3f * r.grasps.front().width_m, score.best_iou);
+    if (score.nearest_positive >= 0) {
+      const GraspRectangle& p =
+          frame.ground_truth.positive_grasps[score.nearest_positive];
+      std::printf(
+          "  nearest positive: centre %.0f,%.0f angle %.0f deg opening %.0f "
+          "px finger %.0f px\n",
+          p.Center().x(), p.Center().y(), p.AngleRad() * 57.29578f,
+          p.OpeningPx(), p.FingerPx());
+    }
+  }
   for (const ObjectHypothesis& o : r.segmentation.objects) {
     std::printf(
         "  object %d support %d surfels %zu pixels %zu box %d,%d-%d,%d\n",

@@ -56,6 +56,10 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
             DescriptorDistance::kDepthBelowGraspPoint);
   ASSERT_TRUE(SetOption("grasping.support_protrusion_m", "0.01", &run).ok());
   EXPECT_FLOAT_EQ(o.grasping.support_protrusion_m, 0.01f);
+  ASSERT_TRUE(SetOption("grasping.protrusion_min_extent_m", "0.17", &run).ok());
+  EXPECT_FLOAT_EQ(o.grasping.protrusion_min_extent_m, 0.17f);
+  ASSERT_TRUE(SetOption("grasping.rank_distance", "grasp_points", &run).ok());
+  EXPECT_EQ(o.grasping.rank_distance, GraspRankDistance::kGraspPoints);
   ASSERT_TRUE(SetOption("run_grasping", "0", &run).ok());
   EXPECT_FALSE(o.run_grasping);
 }

@@ -29,6 +29,13 @@ TEST(GraspOptionsTest, NamedConfigurationsAreValid) {
             GraspOptions().collision_distance_m);
   EXPECT_EQ(CornellGraspOptions().top_grasp_rule,
             TopGraspRule::kNearestImageCentre);
+  EXPECT_EQ(PaperGraspOptions().rank_distance, GraspRankDistance::kMidpoint);
+  EXPECT_EQ(PaperGraspOptions().protrusion_min_extent_m, 0.0f);
+  EXPECT_EQ(CornellGraspOptions().rank_distance,
+            GraspRankDistance::kGraspPoints);
+  // Twice the gripper's opening: surfels no pinch grasp can span.
+  EXPECT_FLOAT_EQ(CornellGraspOptions().protrusion_min_extent_m,
+                  2.0f * CornellGraspOptions().max_opening_m);
 }
 
 TEST(GraspOptionsTest, RejectsEachBadField) {
@@ -58,6 +65,8 @@ TEST(GraspOptionsTest, RejectsEachBadField) {
   bad([](GraspOptions& o) { o.score_scale_m = 0; }, "score_scale_m");
   bad([](GraspOptions& o) { o.max_evaluated_per_object = -1; },
       "max_evaluated_per_object");
+  bad([](GraspOptions& o) { o.protrusion_min_extent_m = -1; },
+      "protrusion_min_extent_m");
   GraspOptions nan;
   nan.max_opening_m = std::numeric_limits<float>::quiet_NaN();
   EXPECT_FALSE(nan.IsValid(nullptr));

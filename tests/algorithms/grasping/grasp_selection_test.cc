@@ -78,6 +78,40 @@ TEST(GraspSelectionTest, BoxIsGraspedAcrossItsNarrowFaces) {
   EXPECT_EQ(stats.objects_with_grasp, 1);
 }
 
+TEST(GraspSelectionTest, RankDistanceKnownAnswers) {
+  Surfel s;
+  s.centroid_m = Eigen::Vector3f(0.0f, 0.0f, 0.7f);
+  GraspOptions o;
+  // A 6 cm chord whose midpoint is 3 cm from the mean (4 cm along z is
+  // irrelevant: only the distances count).
+  const Eigen::Vector3f p(-0.03f, 0.03f, 0.7f), q(0.03f, 0.03f, 0.7f);
+  EXPECT_NEAR(GraspRankDistanceM(p, q, s, o), 0.03f, 1e-6f);
+  o.rank_distance = GraspRankDistance::kGraspPoints;
+  // Both grasping points are sqrt(3^2 + 3^2) cm from the mean.
+  EXPECT_NEAR(GraspRankDistanceM(p, q, s, o), std::sqrt(0.0018f), 1e-6f);
+  // A chord through the mean: its half width.
+  const Eigen::Vector3f a(-0.02f, 0.0f, 0.7f), b(0.02f, 0.0f, 0.7f);
+  EXPECT_NEAR(GraspRankDistanceM(a, b, s, o), 0.02f, 1e-6f);
+}
+
+TEST(GraspSelectionTest, GraspPointRankingTakesTheShortChordThroughTheCentre) {
+  // 4 x 7 cm top face: both chords through its centre fit the 8.5 cm
+  // gripper. With the grasping points' distance to the mean the short one
+  // ranks first, and the score says so.
+  TestSceneSpec spec;
+  spec.boxes.push_back(BoxOnTable(spec, 0.0f, 0.0f, 0.07f, 0.04f, 0.05f, 2));
+  const auto scene = RenderTestScene(spec);
+  GraspOptions o;
+  o.rank_distance = GraspRankDistance::kGraspPoints;
+  GraspSelectionStats stats;
+  const auto grasps = Select(scene, &stats, o);
+  ASSERT_EQ(grasps.size(), 1u) << stats.message;
+  EXPECT_NEAR(grasps[0].width_m, 0.04f, 0.005f);
+  EXPECT_NEAR(std::abs(grasps[0].L_r.col(0).y()), 1.0f, 0.01f);
+  EXPECT_NEAR(grasps[0].score, 1.0f / (1.0f + 0.02f / o.score_scale_m), 0.02f);
+  ExpectWellFormed(grasps[0], o);
+}
+
 TEST(GraspSelectionTest, RectangleMeetsTheCornellMetricsContract) {
   TestSceneSpec spec;
   // The narrow side is along y: the closing direction is vertical.

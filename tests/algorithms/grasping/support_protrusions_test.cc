@@ -10,7 +10,8 @@ namespace {
 
 // A box left inside the table's surfel: the whole frame is one surfel of
 // one support hypothesis.
-SegmentationResult OneSupportSurfel(const Frame& frame) {
+SegmentationResult OneSupportSurfel(const Frame& frame,
+                                    bool is_support = true) {
   SegmentationResult seg;
   seg.surfel_labels = LabelImage(frame.width, frame.height);
   for (std::size_t i = 0; i < frame.size(); ++i) {
@@ -21,7 +22,7 @@ SegmentationResult OneSupportSurfel(const Frame& frame) {
   ObjectHypothesis h;
   h.label = 1;
   h.surfels = {1};
-  h.is_support = true;
+  h.is_support = is_support;
   h.pixel_count = seg.surfels.front().pixels.size();
   seg.objects = {h};
   return seg;
@@ -70,6 +71,59 @@ TEST(SupportProtrusionsTest, SplitsTheBoxOffTheTablesSurfel) {
   EXPECT_GT(static_cast<double>(on_box) / region, 0.95);
   // The input is untouched.
   EXPECT_EQ(seg.surfel_labels.MaxLabel(), 1);
+}
+
+TEST(SupportProtrusionsTest, LargeSurfelOfANonSupportObject) {
+  // Grouping did not mark the table as support: table and box are one
+  // surfel of an ordinary hypothesis. Only protrusion_min_extent_m makes the
+  // split look at it.
+  const Frame frame = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
+  const SegmentationResult seg = OneSupportSurfel(frame, /*is_support=*/false);
+  GraspOptions o;
+  o.support_protrusion_m = 0.01f;
+  SegmentationResult out;
+  int count = -1;
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  EXPECT_EQ(count, 0);
+  const float extent = SurfelMinorExtentM(frame, seg.surfels.front());
+  EXPECT_GT(extent, 0.17f);  // the table, far wider than the gripper
+  o.protrusion_min_extent_m = extent + 0.01f;  // just too wide: not split
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  EXPECT_EQ(count, 0);
+  o.protrusion_min_extent_m = 0.17f;  // 2 x the 8.5 cm opening
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  ASSERT_GE(count, 1);
+  ASSERT_EQ(out.objects.size(), 1u + count);
+  EXPECT_FALSE(out.objects[1].is_support);
+  EXPECT_EQ(out.objects[1].label, 1);  // the owner's label is kept
+  const LabelImage& gt = *frame.ground_truth.object_labels;
+  const Label id = out.objects[1].surfels.front();
+  std::size_t on_box = 0, region = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (out.surfel_labels.data()[i] != id) continue;
+    ++region;
+    on_box += gt.data()[i] == 2;
+  }
+  EXPECT_GT(static_cast<double>(on_box) / region, 0.95);
+}
+
+TEST(SupportProtrusionsTest, MinorExtentOfAStrip) {
+  // Known answer: a flat 30 x 6 cm strip of points, uniformly sampled on a
+  // 1 mm grid, has minor extent 6 cm (sqrt(12 var) of a uniform width).
+  Frame frame;
+  frame.width = 300;
+  frame.height = 60;
+  frame.points.assign(frame.width * frame.height, Eigen::Vector3f::Zero());
+  frame.colors.assign(frame.points.size(), Rgb8{});
+  Surfel s;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+      frame.points[i] = Eigen::Vector3f(1e-3f * u, 1e-3f * v, 0.8f);
+      s.pixels.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  EXPECT_NEAR(SurfelMinorExtentM(frame, s), 0.06f, 0.002f);
 }
 
 TEST(SupportProtrusionsTest, SizeMismatchFails) {
