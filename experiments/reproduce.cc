@@ -66,7 +66,7 @@ Status ConfigFor(const ReproduceOptions& o, const std::string& name,
 }
 
 Status RunExperimentChild(const ReproduceOptions& o, const std::string& name,
-                          std::ostream& log) {
+                          std::ostream& log, double* seconds) {
   std::string config;
   SG_RETURN_IF_ERROR(ConfigFor(o, name, &config));
   const std::string out = (fs::path(o.out_dir) / name).string();
@@ -101,7 +101,57 @@ Status RunExperimentChild(const ReproduceOptions& o, const std::string& name,
                          "; rerun the same command to resume");
   }
   log << "reproduce: " << name << " done in " << std::lround(s) << " s\n";
+  *seconds = s;
   return Status::Ok();
+}
+
+// Copies `from` to `to` (parents created); fails naming both.
+Status CopyInto(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec) {
+    return InternalError("reproduce: cannot copy " + from.string() + " to " +
+                         to.string() + ": " + ec.message());
+  }
+  return Status::Ok();
+}
+
+// What the report was made from, beside it in DIR/report/provenance/: each
+// experiment's resolved config (config.yaml), its experiment.json (git
+// revision, runs, skipped methods, fallbacks) and every run's run.json
+// (the fully resolved options), plus reproduce.json with --quick, --jobs
+// and each experiment's wall time in this invocation (a resumed run counts
+// only the frames it ran). No per-frame output.
+Status WriteProvenance(const ReproduceOptions& o,
+                       const std::vector<double>& seconds) {
+  const fs::path dir = fs::path(o.out_dir) / "report" / "provenance";
+  std::string json = "{\n  \"format\": 1,\n  \"quick\": " +
+                     std::string(o.quick ? "true" : "false") +
+                     ",\n  \"jobs\": " + std::to_string(o.jobs) +
+                     ",\n  \"experiments\": [";
+  const auto& names = ReproduceConfigs();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const fs::path exp = fs::path(o.out_dir) / names[k];
+    SG_RETURN_IF_ERROR(CopyInto(exp / "config.yaml",
+                                dir / names[k] / "config.yaml"));
+    SG_RETURN_IF_ERROR(CopyInto(exp / "experiment.json",
+                                dir / names[k] / "experiment.json"));
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(exp, ec)) {
+      const fs::path run_json = entry.path() / "run.json";
+      if (entry.is_directory() && fs::is_regular_file(run_json)) {
+        SG_RETURN_IF_ERROR(CopyInto(
+            run_json, dir / names[k] / "runs" /
+                          (entry.path().filename().string() + ".json")));
+      }
+    }
+    json += std::string(k ? "," : "") + "\n    {\"config\": \"" + names[k] +
+            "\", \"wall_s\": " + std::to_string(std::lround(seconds[k])) +
+            "}";
+  }
+  json += "\n  ]\n}\n";
+  return WriteFileAtomic((dir / "reproduce.json").string(), json);
 }
 
 }  // namespace
@@ -113,9 +163,13 @@ const std::vector<std::string>& ReproduceConfigs() {
 }
 
 int QuickMaxFrames(const std::string& config) {
-  if (config == "table3_cornell") return 5;
-  if (config == "fig6") return 2;
-  return 3;
+  // Frames are picked evenly over the dataset (experiment_plan.cc), so 9 of
+  // the 45 osd-learn frames span all four OSD categories.
+  if (config == "table3_cornell") return 15;  // 3 images per fold
+  if (config == "table1_wrgbd") return 6;     // the whole generated set
+  if (config == "table2_osd") return 15;
+  if (config == "fig6") return 9;
+  return 9;
 }
 
 bool ReproduceOptions::IsValid(std::string* why) const {
@@ -172,13 +226,16 @@ Status Reproduce(const ReproduceOptions& options, std::ostream& log,
   }
   ReportOptions report = options.report;
   report.results_dirs.clear();
+  std::vector<double> seconds;
   for (const std::string& name : ReproduceConfigs()) {
-    SG_RETURN_IF_ERROR(RunExperimentChild(options, name, log));
+    seconds.push_back(0.0);
+    SG_RETURN_IF_ERROR(RunExperimentChild(options, name, log, &seconds.back()));
     report.results_dirs.push_back((fs::path(options.out_dir) / name).string());
   }
   report.out_dir = (fs::path(options.out_dir) / "report").string();
   log << "reproduce: report -> " << report.out_dir << "\n";
-  return WriteReport(report, summary);
+  SG_RETURN_IF_ERROR(WriteReport(report, summary));
+  return WriteProvenance(options, seconds);
 }
 
 }  // namespace sg::experiments::report

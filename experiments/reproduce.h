@@ -30,9 +30,9 @@ namespace sg::experiments::report {
 // The configs `reproduce` runs, in order (file stems in configs_dir).
 const std::vector<std::string>& ReproduceConfigs();
 
-// --quick frames per config: 5 for table3_cornell (its 5 folds need at
-// least 5 images), 3 for table1 and table2, 2 for fig6 (the sweep has many
-// points).
+// --quick frames per config, picked evenly over each dataset: 9 for fig6
+// (all four OSD categories), 6 for table1_wrgbd (the whole generated
+// fallback), 15 for table2_osd, 15 for table3_cornell (3 images per fold).
 int QuickMaxFrames(const std::string& config);
 
 struct ReproduceOptions {
@@ -41,7 +41,7 @@ struct ReproduceOptions {
   std::string out_dir;      // created
   int jobs = 1;             // --jobs of each experiment, >= 1
   bool quick = false;
-  int quick_sweep_points = 3;  // >= 2
+  int quick_sweep_points = 4;  // >= 2
   std::string data_root;       // --data-root of each experiment; empty: the
                                // configs' data_root / $SG_DATA_ROOT
   ReportOptions report;        // paths and plot settings; results_dirs and
@@ -57,7 +57,10 @@ struct ReproduceOptions {
 Status ThinSweeps(const std::string& yaml, const std::string& source,
                   int points, std::string* thinned);
 
-// Runs the four experiments and the report; progress lines go to `log`
+// Runs the four experiments and the report, then copies the provenance
+// (resolved configs, experiment.json, run.json files, reproduce.json with
+// the wall time per experiment) into DIR/report/provenance/; progress lines
+// go to `log`
 // (the children's own output is passed through). Fails on the first
 // experiment that exits non-zero (naming its config and exit code), then
 // on a failed report.

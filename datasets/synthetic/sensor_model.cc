@@ -1,5 +1,6 @@
 #include "datasets/synthetic/sensor_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -17,6 +18,9 @@ bool SensorModelOptions::IsValid(std::string* why) const {
   };
   if (!(axial_noise_coeff_per_m >= 0)) {
     return fail("axial_noise_coeff_per_m must be >= 0");
+  }
+  if (!(axial_noise_correlation_px >= 0 && axial_noise_correlation_px <= 50)) {
+    return fail("axial_noise_correlation_px must be in [0, 50]");
   }
   if (!(disparity_step_px > 0)) return fail("disparity_step_px must be > 0");
   if (!(baseline_m > 0)) return fail("baseline_m must be > 0");
@@ -69,10 +73,48 @@ void Invalidate(std::size_t i, Frame* frame) {
   }
 }
 
-// New depth of one valid pixel after noise and quantisation.
+// The correlated axial noise field: iid standard normals smoothed by a
+// separable Gaussian of `sigma_px` (edges clamped), divided by the filter's
+// gain sqrt(sum_k w_k^2) per axis so every pixel keeps unit variance.
+std::vector<float> CorrelatedNoise(int width, int height, double sigma_px,
+                                   Rng* rng) {
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  std::vector<float> field(n), tmp(n);
+  for (float& x : field) x = static_cast<float>(rng->Normal());
+  const int r = static_cast<int>(std::ceil(3.0 * sigma_px));
+  std::vector<double> w(2 * r + 1);
+  double sum = 0.0, sum2 = 0.0;
+  for (int k = -r; k <= r; ++k) {
+    w[k + r] = std::exp(-0.5 * k * k / (sigma_px * sigma_px));
+    sum += w[k + r];
+  }
+  for (double& x : w) x /= sum, sum2 += x * x;
+  const double gain = 1.0 / std::sqrt(sum2);
+  auto pass = [&](const std::vector<float>& in, std::vector<float>* out,
+                  bool along_u) {
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) {
+        double acc = 0.0;
+        for (int k = -r; k <= r; ++k) {
+          const int uu = along_u ? std::clamp(u + k, 0, width - 1) : u;
+          const int vv = along_u ? v : std::clamp(v + k, 0, height - 1);
+          acc += w[k + r] * in[static_cast<std::size_t>(vv) * width + uu];
+        }
+        (*out)[static_cast<std::size_t>(v) * width + u] =
+            static_cast<float>(acc * gain);
+      }
+    }
+  };
+  pass(field, &tmp, true);
+  pass(tmp, &field, false);
+  return field;
+}
+
+// New depth of one valid pixel after noise (`normal`: its standard normal
+// draw) and quantisation.
 double MeasureDepth(const SensorModelOptions& o, double fb, double z,
-                    Rng* rng) {
-  if (o.axial_noise) z += rng->Normal() * o.axial_noise_coeff_per_m * z * z;
+                    double normal) {
+  if (o.axial_noise) z += normal * o.axial_noise_coeff_per_m * z * z;
   if (o.disparity_quantization && z > 0) {
     const double steps = std::round(fb / z / o.disparity_step_px);
     z = steps > 0 ? fb / (steps * o.disparity_step_px)
@@ -106,6 +148,16 @@ Status ApplySensorModel(const SensorModelOptions& o, std::uint64_t seed,
   const auto& normals = frame->ground_truth.normals;
   const double min_cos = std::cos(o.max_incidence_rad);
   Rng rng(MixSeed(seed, 0x5e5));
+  // With correlation the noise is one field of its own stream; iid noise
+  // keeps its per-pixel draws from `rng` (the model's output before the
+  // correlation option, byte for byte).
+  const bool correlated = o.axial_noise && o.axial_noise_correlation_px > 0;
+  std::vector<float> field;
+  if (correlated) {
+    Rng field_rng(MixSeed(seed, 0xc0e));
+    field = CorrelatedNoise(frame->width, frame->height,
+                            o.axial_noise_correlation_px, &field_rng);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (!frame->IsValid(i)) continue;
     // One draw per valid pixel, always, so later effects do not depend on
@@ -122,7 +174,9 @@ Status ApplySensorModel(const SensorModelOptions& o, std::uint64_t seed,
     }
     const int u = static_cast<int>(i % frame->width);
     const int v = static_cast<int>(i / frame->width);
-    const double z = MeasureDepth(o, fb, frame->points[i].z(), &rng);
+    const double normal =
+        correlated ? field[i] : (o.axial_noise ? rng.Normal() : 0.0);
+    const double z = MeasureDepth(o, fb, frame->points[i].z(), normal);
     if (!(z > 0) || !std::isfinite(z)) {
       Invalidate(i, frame);
       continue;

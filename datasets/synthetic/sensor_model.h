@@ -21,6 +21,17 @@ struct SensorModelOptions {
   // metres (Khoshelham & Elberink 2012: 1.425e-3 z^2 for the Kinect v1).
   bool axial_noise = true;
   double axial_noise_coeff_per_m = 1.425e-3;
+  // Spatial correlation of that noise: a unit-variance field of iid normals
+  // smoothed by a Gaussian of this standard deviation (pixels; 0 = iid per
+  // pixel, the default, so generated data stays byte-identical). The Kinect
+  // computes disparity by block matching, so adjacent pixels share most of
+  // their error: 0.65 px reproduces the real osd-learn table's pixel-to-
+  // pixel statistics (std of the first / second horizontal depth difference
+  // over z^2: 1.60e-3 / 2.52e-3 per m, 74 % of adjacent pixels with equal
+  // depth; iid noise gives 2.40e-3 / 4.16e-3 / 52 %), paper/method_notes.md
+  // "Synthetic data". Not the default yet: every generator-based test would
+  // need re-running with it.
+  double axial_noise_correlation_px = 0.0;
   // Depth from disparity d = f b / z rounded to multiples of
   // disparity_step_px (the Kinect's 1/8 px sub-pixel disparity); f = fx.
   bool disparity_quantization = true;

@@ -11,11 +11,17 @@ datasets:
     root: rgbd-scenes
     split: scenes
     fallback: {count: 6}
+# The baselines run with run_grasping false: these tables score segmentation
+# only, and their grasp selection needs the paper's surfels (a frame where
+# the surfels fail would fail the baseline too).
 methods:
   - name: surfelgrasp
     set: {run_grasping: false}
   - name: lccp
+    set: {run_grasping: false}
   - name: cpc
+    set: {run_grasping: false}
   - name: tabletop
+    set: {run_grasping: false}
 metrics: [wrgbd_detection]
 metric_options: {wrgbd_iou_threshold: 0.5}

@@ -14,10 +14,16 @@ datasets:
     split: learn
     level: part
     fallback: {count: 6}
+# The baselines run with run_grasping false: these tables score segmentation
+# only, and their grasp selection needs the paper's surfels (a frame where
+# the surfels fail would fail the baseline too).
 methods:
   - name: surfelgrasp
     set: {run_grasping: false}
   - name: lccp
+    set: {run_grasping: false}
   - name: cpc
+    set: {run_grasping: false}
   - name: tabletop
+    set: {run_grasping: false}
 metrics: [osd_precision_recall, boundary_recall, undersegmentation]

@@ -85,9 +85,10 @@ TEST(ReproduceTest, AFailingExperimentStopsWithItsName) {
   EXPECT_THAT(s.message(), HasSubstr("experiment fig6"));
   EXPECT_THAT(s.message(), HasSubstr("exit code 1"));
   EXPECT_THAT(log.str(), HasSubstr("/bin/false experiment"));
-  EXPECT_THAT(log.str(), HasSubstr("--max-frames 2"));
+  EXPECT_THAT(log.str(), HasSubstr("--max-frames 9"));
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/quick-configs/fig6.yaml")));
-  EXPECT_EQ(QuickMaxFrames("table3_cornell"), 5);
+  EXPECT_EQ(QuickMaxFrames("table3_cornell"), 15);
+  EXPECT_EQ(QuickMaxFrames("table2_osd"), 15);
 }
 
 }  // namespace

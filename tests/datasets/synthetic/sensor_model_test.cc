@@ -55,6 +55,42 @@ TEST(SensorModelTest, AxialNoiseStdFollowsQuadraticModel) {
   }
 }
 
+// std of the horizontal depth difference of adjacent pixels over the depth
+// std: sqrt(2) for iid noise, sqrt(2 (1 - rho)) for neighbour correlation
+// rho (about 0.55 at 0.65 px, so about 0.95).
+double AdjacentDifferenceRatio(const Frame& f, double z0) {
+  double sum_sq = 0;
+  int n = 0;
+  for (int v = 0; v < f.height; ++v) {
+    for (int u = 0; u + 1 < f.width; ++u) {
+      const double a = f.points[v * f.width + u].z();
+      const double b = f.points[v * f.width + u + 1].z();
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;
+      sum_sq += (a - b) * (a - b);
+      ++n;
+    }
+  }
+  return std::sqrt(sum_sq / n) / DepthStd(f, z0);
+}
+
+// The Kinect's block-matching disparity makes neighbours share their error:
+// correlated noise keeps the per-pixel std but not the iid pixel-to-pixel
+// differences; the default (0) is iid noise per pixel.
+TEST(SensorModelTest, AxialNoiseCanBeSpatiallyCorrelated) {
+  SensorModelOptions o = OnlyNoise();
+  o.axial_noise_correlation_px = 0.65;
+  Frame correlated = FlatTable(1.5);
+  ASSERT_TRUE(ApplySensorModel(o, 3, &correlated).ok());
+  EXPECT_NEAR(AdjacentDifferenceRatio(correlated, 1.5), 0.95, 0.1);
+  const double expected = 1.425e-3 * 1.5 * 1.5;
+  EXPECT_NEAR(DepthStd(correlated, 1.5), expected, 0.1 * expected);
+  SensorModelOptions iid = OnlyNoise();
+  Frame independent = FlatTable(1.5);
+  ASSERT_TRUE(ApplySensorModel(iid, 3, &independent).ok());
+  EXPECT_NEAR(AdjacentDifferenceRatio(independent, 1.5), std::sqrt(2.0), 0.05);
+  EXPECT_NEAR(DepthStd(independent, 1.5), expected, 0.1 * expected);
+}
+
 TEST(SensorModelTest, DisparityIsQuantisedToEighthPixels) {
   Frame f = FlatTable(1.3);
   SensorModelOptions o = OnlyNoise();
@@ -150,6 +186,9 @@ TEST(SensorModelTest, InvalidOptionsAreRejectedWithAReason) {
   o = {};
   o.max_incidence_rad = 2;
   expect_invalid(o, "max_incidence_rad");
+  o = {};
+  o.axial_noise_correlation_px = -1;
+  expect_invalid(o, "axial_noise_correlation_px");
   o = {};
   o.max_depth_m = 0.1;
   expect_invalid(o, "max_depth_m");
