@@ -5,7 +5,8 @@
 # GBH, SLIC, Quickshift (the paper's) and VCCS (Papon et al. 2013, where
 # the 3D metrics come from), each swept over its segment-count parameter.
 # The surfels' count is set by delta_Dc of Eq. 1 (surfels.comparator.
-# threshold; on learn20: 1.0 -> 52, 1.5 -> 6, 2.5 -> 3 surfels), the
+# threshold; on learn20: 1.0 -> 52, 1.25 -> 18, 1.5 -> 6, 2.5 -> 3 surfels;
+# 2.0 also gives 3, a duplicate point), the
 # baselines' by their own knob; tests/experiments/fig6_sweep_test.cc checks
 # that every sweep moves its count monotonically on a real frame.
 # The x-axis is the `segments` aggregate of each run, the y-axes the
@@ -24,12 +25,12 @@ methods:
     label: surfelgrasp-initial
     set: {refinement: none, run_grasping: false}
     sweep:
-      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.0, 2.5]
+      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.5]
   - name: surfelgrasp
     label: surfelgrasp-refined
     set: {refinement: annealing, run_grasping: false}
     sweep:
-      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.0, 2.5]
+      surfels.comparator.threshold: [1.0, 1.25, 1.5, 2.5]
   # The baselines' keys: <method>.<field>, experiments/baseline_option_fields.cc.
   - name: slic
     sweep:
