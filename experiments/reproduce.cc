@@ -97,7 +97,7 @@ Status RunExperimentChild(const ReproduceOptions& o, const std::string& name,
   if (code != 0) {
     return InternalError("reproduce: experiment " + name + " (" + config +
                          ") failed with exit code " + std::to_string(code) +
-                         (code == 130 ? " (interrupted)" : "") +
+                         (code == 130 || code == 143 ? " (interrupted)" : "") +
                          "; rerun the same command to resume");
   }
   log << "reproduce: " << name << " done in " << std::lround(s) << " s\n";
