@@ -1,6 +1,7 @@
 # Ablation of the grouping criteria of Sec. 3.2: the co-planarity merge
-# (CGAL plane fits) on (the paper) and off (convexity only), scored by OSD
-# object precision / recall at both levels.
+# (CGAL plane fits) on (the paper) and off (convexity only), and the
+# normal-mode split of two-pass segments (not in the paper; off by default),
+# scored by OSD object precision / recall at both levels.
 name: ablation_grouping
 description: "Ablation: grouping with and without the co-planarity criterion on OSD (mOSD learn)"
 datasets:
@@ -14,4 +15,7 @@ methods:
     set: {run_grasping: false}
     sweep:
       grouping.use_coplanarity: [true, false]
+  - name: surfelgrasp
+    label: surfelgrasp-normal-split
+    set: {run_grasping: false, surfels.normal_split.enabled: true}
 metrics: [osd_precision_recall]

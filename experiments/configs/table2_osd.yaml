@@ -20,6 +20,11 @@ datasets:
 methods:
   - name: surfelgrasp
     set: {run_grasping: false}
+  # Not in the paper: two-pass segments with two normal modes are cut before
+  # the fragments (surfels.normal_split, method_notes "Grouping").
+  - name: surfelgrasp
+    label: surfelgrasp-normal-split
+    set: {run_grasping: false, surfels.normal_split.enabled: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc
