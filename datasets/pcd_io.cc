@@ -184,7 +184,7 @@ bool FitIntrinsics(const Frame& frame, CameraIntrinsics* intrinsics) {
     for (int u = 0; u < frame.width; ++u) {
       const Eigen::Vector3f& p =
           frame.points[static_cast<std::size_t>(v) * frame.width + u];
-      if (!std::isfinite(p.z()) || p.z() <= 0) continue;
+      if (!Frame::IsValidPoint(p) || p.z() <= 0) continue;
       const double s = p.x() / p.z(), t = p.y() / p.z();
       n += 1;
       su += s, suu += s * s, pu += s * u, u_sum += u, uu += double(u) * u;

@@ -16,7 +16,7 @@ namespace {
 // the first one instead of counting the frame).
 bool AnyValidPoint(const Frame& frame) {
   return std::any_of(frame.points.begin(), frame.points.end(),
-                     [](const Eigen::Vector3f& p) { return std::isfinite(p.z()); });
+                     [](const Eigen::Vector3f& p) { return Frame::IsValidPoint(p); });
 }
 bool AnyValidNormal(const NormalImage& normals) {
   return std::any_of(normals.normals.begin(), normals.normals.end(),
