@@ -1,0 +1,34 @@
+# Table 2 of Asif et al. (ECCV 2014): object segmentation precision and
+# recall on OSD (Richtsfeld et al. protocol: per GT object its best-
+# overlapping segment, averaged over objects), beside the object
+# segmentation baselines LCCP, CPC (Stein / Schoeler et al., PCL) and a
+# table-top Euclidean clustering. Both GT levels are scored: part level
+# (mOSD, model-free protocol) and object level (original OSD, label / 10);
+# aggregate rows `over: objects` are the Table 2 numbers, `group:
+# category:<name>` the per-category breakdown.
+name: table2_osd
+description: "Table 2: object precision / recall on OSD (mOSD learn; part and object level, per category)"
+datasets:
+  - kind: osd
+    root: osd-learn
+    split: learn
+    level: part
+    fallback: {count: 6}
+# The baselines run with run_grasping false: these tables score segmentation
+# only, and their grasp selection needs the paper's surfels (a frame where
+# the surfels fail would fail the baseline too).
+methods:
+  - name: surfelgrasp
+    set: {run_grasping: false}
+  # Not in the paper: two-pass segments with two normal modes are cut before
+  # the fragments (surfels.normal_split, method_notes "Grouping").
+  - name: surfelgrasp
+    label: surfelgrasp-normal-split
+    set: {run_grasping: false, surfels.normal_split.enabled: true}
+  - name: lccp
+    set: {run_grasping: false}
+  - name: cpc
+    set: {run_grasping: false}
+  - name: tabletop
+    set: {run_grasping: false}
+metrics: [osd_precision_recall, boundary_recall, undersegmentation]
