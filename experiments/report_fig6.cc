@@ -67,7 +67,9 @@ std::vector<Fig6Figure> CollectFig6(const ResultsData& data) {
       figures.push_back({id, DatasetCell(run.dataset), {}});
       it = figures.end() - 1;
     }
-    it->points.push_back({&run, *seg, *br, *ue});
+    const AggregateRow* np = run.Find(kFig6UndersegmentationNp, "all", "frames");
+    it->points.push_back({&run, *seg, *br, *ue,
+                          np ? std::optional<AggregateRow>(*np) : std::nullopt});
   }
   for (Fig6Figure& f : figures) {
     // Curves in first-seen label order, each by segments ascending.
@@ -91,7 +93,8 @@ std::string Fig6DataCsv(const Fig6Figure& figure) {
       "method,label,dataset,generated,sweep,frames,segments_mean,"
       "boundary_recall_mean,boundary_recall_ci_low,boundary_recall_ci_high,"
       "undersegmentation_mean,undersegmentation_ci_low,"
-      "undersegmentation_ci_high\n";
+      "undersegmentation_ci_high,undersegmentation_np_mean,"
+      "undersegmentation_np_ci_low,undersegmentation_np_ci_high\n";
   // Appended field by field: a long operator+ chain trips GCC 12's false
   // -Wrestrict (as in results_io.cc).
   for (const Fig6Point& p : figure.points) {
@@ -106,6 +109,11 @@ std::string Fig6DataCsv(const Fig6Figure& figure) {
       fields.push_back(Number(m->ci_low.value_or(m->mean)));
       fields.push_back(Number(m->ci_high.value_or(m->mean)));
     }
+    const AggregateRow* np =
+        p.undersegmentation_np ? &*p.undersegmentation_np : nullptr;
+    fields.push_back(np ? Number(np->mean) : "");
+    fields.push_back(np ? Number(np->ci_low.value_or(np->mean)) : "");
+    fields.push_back(np ? Number(np->ci_high.value_or(np->mean)) : "");
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv.push_back(',');
       csv.append(fields[i]);
@@ -125,20 +133,31 @@ ReportTable BuildFig6Table(const Fig6Figure& figure) {
                "Frames",
                "Segments",
                "Boundary recall (%)",
-               "Under-segmentation error (%)"};
+               "Under-segmentation error (%)",
+               "Under-segmentation error, Neubert & Protzel (%)"};
   t.align = {CellAlign::kLeft,  CellAlign::kLeft,  CellAlign::kRight,
-             CellAlign::kRight, CellAlign::kRight, CellAlign::kRight};
+             CellAlign::kRight, CellAlign::kRight, CellAlign::kRight,
+             CellAlign::kRight};
   for (const Fig6Point& p : figure.points) {
     char segments[64];
     std::snprintf(segments, sizeof(segments), "%.1f", p.segments.mean);
     t.rows.push_back({MethodCell(*p.run), DatasetCell(p.run->dataset),
                       FramesCell(*p.run), segments,
                       FormatPercentCi(&p.recall, 1),
-                      FormatPercentCi(&p.undersegmentation, 1)});
+                      FormatPercentCi(&p.undersegmentation, 1),
+                      p.undersegmentation_np
+                          ? FormatPercentCi(&*p.undersegmentation_np, 1)
+                          : "—"});
   }
   t.notes = {"The paper gives Fig. 6 only as a plot (no numbers to compare).",
              "Segments = mean number of segments per frame (x-axis); "
-             "brackets: bootstrap CI of the mean over frames."};
+             "brackets: bootstrap CI of the mean over frames.",
+             "Under-segmentation error: Veksler et al. 2010 (the paper's [37]) "
+             "counts the whole of every segment that touches a ground-truth "
+             "region, so a few points of one large segment (a table surfel) "
+             "leaking into an object cost its full size; Neubert & Protzel "
+             "2012 count only the smaller side of each overlap. Both over "
+             "the same 3D points."};
   return t;
 }
 

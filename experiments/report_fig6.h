@@ -9,10 +9,19 @@
 // turns into PNG and PDF with matplotlib:
 //   method,label,dataset,generated,sweep,frames,segments_mean,
 //   boundary_recall_mean,boundary_recall_ci_low,boundary_recall_ci_high,
-//   undersegmentation_mean,undersegmentation_ci_low,undersegmentation_ci_high
-// (fractions in [0, 1]; a missing CI repeats the mean).
+//   undersegmentation_mean,undersegmentation_ci_low,undersegmentation_ci_high,
+//   undersegmentation_np_mean,undersegmentation_np_ci_low,
+//   undersegmentation_np_ci_high
+// (fractions; a missing CI repeats the mean). The last three are the
+// Neubert & Protzel form of the error, empty for a run without it: the
+// Veksler form counts the whole of every segment touching a region, so one
+// large segment (a table surfel) leaking a few points into an object costs
+// its full size, while Neubert & Protzel count only the smaller side of each
+// overlap; the report shows both so that a reader can see which effect a
+// difference comes from.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +33,13 @@ namespace sg::experiments::report {
 
 inline constexpr const char* kFig6Recall = "boundary_recall_3d";
 inline constexpr const char* kFig6Undersegmentation = "undersegmentation_3d";
+inline constexpr const char* kFig6UndersegmentationNp =
+    "undersegmentation_np_3d";
 
 struct Fig6Point {
   const RunData* run = nullptr;
   AggregateRow segments, recall, undersegmentation;
+  std::optional<AggregateRow> undersegmentation_np;  // absent in old results
 };
 
 struct Fig6Figure {
@@ -44,7 +56,8 @@ std::vector<Fig6Figure> CollectFig6(const ResultsData& data);
 std::string Fig6DataCsv(const Fig6Figure& figure);
 
 // The points as a table ("fig6_<dataset>"): method, sweep, frames,
-// segments, boundary recall and under-segmentation error (%) with CIs.
+// segments, boundary recall and both under-segmentation errors (%) with
+// CIs ("—" where a run has no Neubert & Protzel error).
 ReportTable BuildFig6Table(const Fig6Figure& figure);
 
 struct PlotTool {

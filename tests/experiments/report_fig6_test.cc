@@ -77,6 +77,14 @@ TEST(ReportFig6Test, PlotDataMatchesTheAggregates) {
   EXPECT_EQ(md.rows[0][md.Column("Segments")], "160.0");
   EXPECT_EQ(md.rows[2][md.Column("Under-segmentation error (%)")],
             "12.0 [12.0, 12.0]");
+  // The Neubert & Protzel error where the run has it, a dash where not.
+  const std::string np = "Under-segmentation error, Neubert & Protzel (%)";
+  EXPECT_EQ(md.rows[0][md.Column(np)], "1.2 [1.1, 1.4]");
+  EXPECT_EQ(md.rows[1][md.Column(np)], "—");
+  double np_high = 0;
+  ASSERT_TRUE(csv.Number(0, "undersegmentation_np_ci_high", &np_high).ok());
+  EXPECT_DOUBLE_EQ(np_high, 0.014);
+  EXPECT_EQ(csv.Cell(1, "undersegmentation_np_mean"), "");
 }
 
 TEST(ReportFig6Test, MissingPythonOrScriptIsAClearError) {
