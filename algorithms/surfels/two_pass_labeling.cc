@@ -1,5 +1,6 @@
 #include "algorithms/surfels/two_pass_labeling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -12,13 +13,20 @@ namespace sg {
 namespace {
 
 // Union-find over provisional labels; the root of a set is its smallest
-// label, so the result does not depend on the order of the unions.
+// label, so the result does not depend on the order of the unions. Sized
+// for the worst case (one label per pixel) up front, so a new label is a
+// store and a counter increment, without a branch (see LabelRow).
 class EquivalenceTable {
  public:
-  std::uint32_t Add() {
-    parent_.push_back(static_cast<std::uint32_t>(parent_.size()));
-    return parent_.back();
+  explicit EquivalenceTable(std::size_t max_labels) {
+    // Per-thread and reused across frames (no allocation per call).
+    thread_local std::vector<std::uint32_t> buffer;
+    if (buffer.size() < max_labels + 2) buffer.resize(max_labels + 2);
+    parent_ = buffer.data();
+    parent_[0] = 0;  // label 0 = background
   }
+  std::uint32_t* parent() { return parent_; }
+  std::uint32_t& size() { return size_; }  // labels 0..size-1 exist
   std::uint32_t Find(std::uint32_t x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];  // path halving
@@ -26,15 +34,17 @@ class EquivalenceTable {
     }
     return x;
   }
-  std::uint32_t size() const { return static_cast<std::uint32_t>(parent_.size()); }
-  void Union(std::uint32_t a, std::uint32_t b) {
+  // Joins the sets of a and b; returns the root of the joined set.
+  std::uint32_t Union(std::uint32_t a, std::uint32_t b) {
     a = Find(a), b = Find(b);
-    if (a < b) parent_[b] = a;
-    else if (b < a) parent_[a] = b;
+    if (a < b) return parent_[b] = a;
+    parent_[a] = b;
+    return b;
   }
 
  private:
-  std::vector<std::uint32_t> parent_{0};  // label 0 = background
+  std::uint32_t* parent_;
+  std::uint32_t size_ = 1;
 };
 
 // Comparator bits of one pixel row v > 0 (or v = 0 with prev = nullptr):
@@ -118,6 +128,65 @@ SG_SIMD_CLONES void SplitXyz(
   }
 }
 
+// One code per pixel of a row for the labelling loop: bit 3 = the pixel is
+// valid, bits 0, 1, 2 = Eq. 1 joins it with its left, left-top, top
+// neighbour and that neighbour is valid (0 for an invalid pixel). The
+// validity masks make the code safe even for features whose valid flags
+// and NaNs disagree. Branch-free, so it vectorises.
+SG_SIMD_CLONES void RowCodes(int w, const std::uint8_t* __restrict valid,
+                             const std::uint8_t* __restrict valid_above,
+                             const std::uint8_t* __restrict left,
+                             const std::uint8_t* __restrict diag,
+                             const std::uint8_t* __restrict top,
+                             std::uint8_t* __restrict code) {
+  code[0] = valid[0] ? static_cast<std::uint8_t>(8 | ((top[0] & valid_above[0]) << 2)) : 0;
+  for (int u = 1; u < w; ++u) {
+    const int links = (left[u] & valid[u - 1]) | ((diag[u] & valid_above[u - 1]) << 1) |
+                      ((top[u] & valid_above[u]) << 2);
+    code[u] = valid[u] ? static_cast<std::uint8_t>(8 | links) : 0;
+  }
+}
+
+// First pass over one row: provisional labels and their equivalences.
+// The candidates are the labels of the joined left, left-top and top
+// neighbours (0 where not joined); the pixel takes the first non-zero one,
+// a new label when there is none, and Union runs only when two candidates
+// differ. Everything but the Union is branch-free (selects), since on noisy
+// frames the link pattern changes from pixel to pixel and branches on it
+// mispredict. A pixel may take any label of its set (see TwoPassLabeling).
+// `above` is the label row above (read only where the codes link to it).
+void LabelRow(int w, const std::uint8_t* code, const std::uint32_t* above,
+              EquivalenceTable* table, std::uint32_t* lab) {
+  std::uint32_t* parent = table->parent();
+  std::uint32_t next = table->size();
+  // Labels loaded unconditionally and masked (0 or all ones), so no branch.
+  auto step = [&](int u, std::uint32_t left, std::uint32_t above_left) {
+    const unsigned c = code[u];
+    const std::uint32_t a = left & (0u - (c & 1u));
+    const std::uint32_t d = above_left & (0u - ((c >> 1) & 1u));
+    const std::uint32_t t = above[u] & (0u - ((c >> 2) & 1u));
+    std::uint32_t l = a != 0 ? a : (t != 0 ? t : d);
+    if (((a != 0) & (t != 0) & (a != t)) | ((d != 0) & (d != l) & (d != t))) {
+      if (t != 0 && t != l) l = table->Union(l, t);
+      if (d != 0 && d != l) l = table->Union(l, d);
+    }
+    const bool fresh = c == 8;  // valid, joined to nothing
+    parent[next] = next;        // a new label is its own root (unused otherwise)
+    l = fresh ? next : l;
+    next += fresh;
+    lab[u] = l;
+  };
+  step(0, 0, 0);  // no left or left-top neighbour
+  for (int u = 1; u < w; ++u) step(u, lab[u - 1], above[u - 1]);
+  table->size() = next;
+}
+
+// Second-pass lookup: every provisional label to its final label.
+SG_SIMD_CLONES void Relabel(std::size_t n, const std::uint32_t* __restrict final_label,
+                            std::uint32_t* __restrict lab) {
+  for (std::size_t i = 0; i < n; ++i) lab[i] = final_label[lab[i]];
+}
+
 }  // namespace
 
 float ComparatorDistance(const Frame& frame, const PointFeatures& features,
@@ -157,16 +226,18 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
   thread_local std::vector<float> xyz_buffer;
   thread_local std::vector<std::uint8_t> bits_buffer;
   xyz_buffer.resize(6 * static_cast<std::size_t>(w));
-  bits_buffer.resize(3 * static_cast<std::size_t>(w));
+  bits_buffer.resize(5 * static_cast<std::size_t>(w));
   float* cur_xyz = xyz_buffer.data();
   float* prev_xyz = cur_xyz + 3 * w;
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
   const float* points = frame.points.data()->data();
   std::uint8_t *left = bits_buffer.data(), *diag = left + w, *top = diag + w;
+  std::uint8_t *code = top + w, *no_row = code + w;
+  std::fill(no_row, no_row + w, 0);  // validity of the row above row 0
   const float *beta = features.beta_rad.data(), *gamma = features.gamma_rad.data();
-  labels->assign(n, 0);
+  labels->resize(n);  // every pixel is written by LabelRow
   std::uint32_t* lab = labels->data();
-  EquivalenceTable table;
+  EquivalenceTable table(n);
   // First pass: provisional labels and their equivalences.
   for (int v = 0; v < h; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * w;
@@ -176,20 +247,9 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
     const RowArrays prev{prev_xyz, prev_xyz + w, prev_xyz + 2 * w, beta + above,
                          gamma + above};
     RowComparisons(w, cur, v > 0 ? &prev : nullptr, c, left, diag, top);
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = row + u;
-      if (!features.valid[i]) continue;
-      std::uint32_t assigned = 0;
-      // Every valid pixel has a label, so a set bit names a labelled pixel.
-      auto visit = [&](std::uint32_t l) {
-        if (assigned == 0) assigned = l;
-        else if (l != assigned) table.Union(assigned, l);
-      };
-      if (left[u]) visit(lab[i - 1]);
-      if (diag[u]) visit(lab[i - w - 1]);
-      if (top[u]) visit(lab[i - w]);
-      lab[i] = assigned != 0 ? assigned : table.Add();
-    }
+    RowCodes(w, features.valid.data() + row, v > 0 ? features.valid.data() + above : no_row,
+             left, diag, top, code);
+    LabelRow(w, code, lab + above, &table, lab + row);
     std::swap(cur_xyz, prev_xyz);
   }
   // Second pass: every provisional label becomes its set's final label,
@@ -199,13 +259,14 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
   // label order resolves every label (a root numbers its set, any other
   // label copies its smaller root's number), then the image is a lookup.
   const std::uint32_t num_provisional = table.size();
-  std::vector<std::uint32_t> final_label(num_provisional, 0);
+  thread_local std::vector<std::uint32_t> final_label;
+  final_label.assign(num_provisional, 0);
   std::uint32_t next = 0;
   for (std::uint32_t x = 1; x < num_provisional; ++x) {
     const std::uint32_t root = table.Find(x);
     final_label[x] = root == x ? ++next : final_label[root];
   }
-  for (std::size_t i = 0; i < n; ++i) lab[i] = final_label[lab[i]];  // final_label[0] = 0
+  Relabel(n, final_label.data(), lab);  // final_label[0] = 0
   *num_segments = next;
   return Status::Ok();
 }

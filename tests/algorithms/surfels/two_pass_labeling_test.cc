@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <set>
+
+#include "algorithms/surfels/surfel_options.h"
+#include "datasets/pcd_io.h"
+#include "datasets/synthetic/test_scenes.h"
+#include "tests/support/test_data.h"
 
 namespace sg {
 namespace {
@@ -91,6 +97,85 @@ TEST(TwoPassLabelingTest, InvalidPixelsStayZeroAndMismatchFails) {
   EXPECT_EQ(labels[g.Index(2, 2)], 0u);
   g.f.valid.pop_back();
   EXPECT_EQ(TwoPassLabeling(g.frame, g.f, {}, &labels, &n).code(), StatusCode::kInvalidArgument);
+}
+
+// Plain reference for the labelling kernel: Eq. 1's links to the left,
+// left-top and top neighbours (the kernel's float expression, operation for
+// operation, so both see the same links), then a breadth-first flood fill
+// over them, components numbered in raster order of their first pixel.
+std::vector<std::uint32_t> ReferenceLabels(const Frame& frame, const PointFeatures& f,
+                                           const ComparatorOptions& o, std::uint32_t* count) {
+  const int w = frame.width, h = frame.height;
+  auto linked = [&](int u, int v, int du, int dv) {  // (u, v) to (u + du, v + dv)
+    const std::size_t i = static_cast<std::size_t>(v) * w + u;
+    const std::size_t j = static_cast<std::size_t>(v + dv) * w + u + du;
+    if (!f.valid[i] || !f.valid[j]) return false;
+    const Eigen::Vector3f &p = frame.points[i], &q = frame.points[j];
+    const float footprint = p.z() * (1.0f / frame.intrinsics.fx_px);
+    const float step = o.depth_step_per_m2 * p.z() * p.z();
+    const float factor = du != 0 && dv != 0 ? std::numbers::sqrt2_v<float> : 1.0f;
+    const float inv = 1.0f / ((du != 0 && dv != 0 ? factor * footprint : footprint) + step);
+    const float dx = p.x() - q.x(), dy = p.y() - q.y(), dz = p.z() - q.z();
+    const float dp2 = (dx * dx + dy * dy + dz * dz) * (inv * inv);
+    const float db = (f.beta_rad[i] - f.beta_rad[j]) * (1.0f / o.beta_scale_rad);
+    const float dg = (f.gamma_rad[i] - f.gamma_rad[j]) * (1.0f / o.gamma_scale_rad);
+    return dp2 + db * db + dg * dg < o.threshold * o.threshold;
+  };
+  std::vector<std::uint32_t> labels(frame.size(), 0);
+  *count = 0;
+  for (std::size_t seed = 0; seed < frame.size(); ++seed) {
+    if (!f.valid[seed] || labels[seed] != 0) continue;
+    labels[seed] = ++*count;
+    std::deque<std::size_t> queue{seed};
+    while (!queue.empty()) {
+      const int u = static_cast<int>(queue.front() % w), v = static_cast<int>(queue.front() / w);
+      queue.pop_front();
+      // The three backward links of (u, v) and the three forward ones (the
+      // backward links of its right, bottom-right... neighbours).
+      const int links[6][4] = {{-1, 0, 0, 0}, {-1, -1, 0, 0}, {0, -1, 0, 0},
+                               {1, 0, 1, 0},  {1, 1, 1, 1},   {0, 1, 0, 1}};
+      for (const auto& l : links) {
+        const int uu = u + l[0], vv = v + l[1];
+        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+        // A forward link is the neighbour's backward link.
+        const bool ok = l[2] == 0 && l[3] == 0 ? linked(u, v, l[0], l[1])
+                                                : linked(uu, vv, -l[0], -l[1]);
+        const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
+        if (ok && labels[j] == 0) labels[j] = *count, queue.push_back(j);
+      }
+    }
+  }
+  return labels;
+}
+
+void ExpectSameAsReference(const Frame& frame, const std::string& name) {
+  const SurfelOptions o;
+  NormalImage normals;
+  PointFeatures f;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, o.normals, &normals).ok()) << name;
+  ASSERT_TRUE(ComputePointFeatures(frame, normals, o.sigma_px, &f).ok()) << name;
+  std::vector<std::uint32_t> labels;
+  std::uint32_t n = 0, reference_n = 0;
+  ASSERT_TRUE(TwoPassLabeling(frame, f, o.comparator, &labels, &n).ok()) << name;
+  const std::vector<std::uint32_t> reference = ReferenceLabels(frame, f, o.comparator, &reference_n);
+  EXPECT_EQ(n, reference_n) << name;
+  EXPECT_GT(n, 100u) << name;  // many segments, so many equivalences were resolved
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) differ += labels[i] != reference[i];
+  EXPECT_EQ(differ, 0u) << name;
+}
+
+TEST(TwoPassLabelingTest, EqualsAFloodFillOnRealAndGeneratedFrames) {
+  synth::TestSceneOptions noisy;
+  noisy.sensor_model = synth::SensorModelOptions();
+  noisy.seed = 3;
+  noisy.width = 320, noisy.height = 240;  // the centre of the Kinect image
+  noisy.intrinsics.cx_px -= 160, noisy.intrinsics.cy_px -= 120;
+  ExpectSameAsReference(synth::MakeSmallBoxOnBox(noisy), "generated small box on box");
+  SG_REQUIRE_SHARED_DATA(data);
+  Frame frame;
+  ASSERT_TRUE(ReadPcd((data / "osd-learn" / "learn0.pcd").string(), &frame).ok());
+  ExpectSameAsReference(frame, "learn0");
 }
 
 }  // namespace
