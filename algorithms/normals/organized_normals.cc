@@ -245,6 +245,14 @@ SG_SIMD_CLONES void RowNormals(
   }
 }
 
+// The row's SoA normals into the AoS output (x0 y0 z0 x1 ...): a separate
+// clone, since GCC vectorises the interleaving stores (with permutes) only
+// in a loop of their own.
+SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float* __restrict y,
+                                  const float* __restrict z, float* __restrict xyz) {
+  for (int u = 0; u < w; ++u) xyz[3 * u] = x[u], xyz[3 * u + 1] = y[u], xyz[3 * u + 2] = z[u];
+}
+
 // 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
 // discontinuity; false when either depth is NaN (the comparison fails).
 inline std::uint8_t Jump(float zi, float zj, float factor) {
@@ -393,8 +401,7 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
                scratch.has_window.data(), p->data(), nx, nx + w, nx + 2 * w,
                out->curvature.data() + row);
-    // Interleaved stores do not vectorise; the copy into the output is apart.
-    for (int u = 0; u < w; ++u) out->normals[row + u] = {nx[u], nx[w + u], nx[2 * w + u]};
+    InterleaveRow(w, nx, nx + w, nx + 2 * w, out->normals[row].data());
   }
   FillNearEdges(frame, options.max_depth_change_factor,
                 options.max_half_window_px + 1, &pending, out);

@@ -1,7 +1,9 @@
 #include "algorithms/surfels/point_features.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -52,32 +54,55 @@ SG_SIMD_CLONES void AccumulateOtherRow(
 
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
-// 0/1 weights (exact in float), instead of a count per pixel pair.
-void NeighbourCounts(int w, int h, int radius, const float* weight, float* count) {
-  thread_local std::vector<float> column_buffer, prefix_buffer;
-  column_buffer.assign(w, 0.0f), prefix_buffer.resize(w + 1);
-  float* column = column_buffer.data();
-  float* prefix = prefix_buffer.data();
-  for (int r = 0; r < std::min(h, radius); ++r) {
-    for (int u = 0; u < w; ++u) column[u] += weight[static_cast<std::size_t>(r) * w + u];
+// 0/1 weights (exact in float), instead of a count per pixel pair. Row by
+// row: Next() gives the counts of rows 0, 1, ... in turn.
+class NeighbourCounts {
+ public:
+  NeighbourCounts(int w, int h, int radius, const float* weight)
+      : w_(w), h_(h), radius_(radius), weight_(weight) {
+    thread_local std::vector<float> buffer;
+    buffer.assign(3 * static_cast<std::size_t>(w) + 1, 0.0f);
+    column_ = buffer.data(), prefix_ = column_ + w, count_ = prefix_ + w + 1;
+    for (int r = 0; r < std::min(h, radius); ++r) {
+      for (int u = 0; u < w; ++u) column_[u] += weight[static_cast<std::size_t>(r) * w + u];
+    }
   }
-  for (int v = 0; v < h; ++v) {
+  // Counts of the next row (valid until the next call).
+  const float* Next() {
+    const int v = v_++, w = w_, radius = radius_;
     // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (v + radius < h) {
-      const float* add = weight + static_cast<std::size_t>(v + radius) * w;
-      for (int u = 0; u < w; ++u) column[u] += add[u];
+    if (v + radius < h_) {
+      const float* add = weight_ + static_cast<std::size_t>(v + radius) * w;
+      for (int u = 0; u < w; ++u) column_[u] += add[u];
     }
     if (v - radius - 1 >= 0) {
-      const float* drop = weight + static_cast<std::size_t>(v - radius - 1) * w;
-      for (int u = 0; u < w; ++u) column[u] -= drop[u];
+      const float* drop = weight_ + static_cast<std::size_t>(v - radius - 1) * w;
+      for (int u = 0; u < w; ++u) column_[u] -= drop[u];
     }
-    prefix[0] = 0.0f;
-    for (int u = 0; u < w; ++u) prefix[u + 1] = prefix[u] + column[u];
-    const std::size_t row = static_cast<std::size_t>(v) * w;
+    prefix_[0] = 0.0f;
+    for (int u = 0; u < w; ++u) prefix_[u + 1] = prefix_[u] + column_[u];
+    const float* centre = weight_ + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
       const int u0 = std::max(0, u - radius), u1 = std::min(w, u + radius + 1);
-      count[row + u] = prefix[u1] - prefix[u0] - weight[row + u];
+      count_[u] = prefix_[u1] - prefix_[u0] - centre[u];
     }
+    return count_;
+  }
+
+ private:
+  int w_, h_, radius_;
+  const float* weight_;
+  float *column_, *prefix_, *count_;
+  int v_ = 0;
+};
+
+// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
+// NaN at an invalid pixel. Clears the row's sums for their next use.
+SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
+                            const float* __restrict weight, float* __restrict beta) {
+  for (int u = 0; u < w; ++u) {
+    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
+    sum[u] = 0.0f;
   }
 }
 
@@ -106,33 +131,35 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
 void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
                  const float* nz, const float* weight, std::vector<float>* beta) {
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  // Per-thread accumulators reused across frames (no allocation and page
-  // faults per call); cleared, since every pixel accumulates into them.
-  thread_local std::vector<float> sum_buffer, count_buffer, angle_buffer;
-  sum_buffer.assign(n, 0.0f), count_buffer.resize(n), angle_buffer.resize(w);
-  float* sum = sum_buffer.data();
-  float* count = count_buffer.data();
+  beta->resize(n);
+  // The sums of rows v .. v + radius only, in a ring (per thread, reused
+  // across frames): processing row v adds its pairs to rows v .. v + radius,
+  // so row v is complete after it and its slot is free for row v + radius + 1.
+  // Every sum receives its terms in the same order as with frame-sized sums.
+  const int ring = radius + 1;
+  thread_local std::vector<float> sum_buffer, angle_buffer;
+  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f), angle_buffer.resize(w);
+  auto sum_row = [&](int v) { return sum_buffer.data() + static_cast<std::size_t>(v % ring) * w; };
+  NeighbourCounts counts(w, h, radius, weight);
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
   for (int v = 0; v < h; ++v) {
     const std::size_t i0 = static_cast<std::size_t>(v) * w;
+    float* sum_i = sum_row(v);
     for (int du = 1; du <= radius; ++du) {
-      AccumulateSameRow(0, w - du, i0, i0 + du, nx, ny, nz, weight, sum, angle_buffer.data());
+      AccumulateSameRow(0, w - du, 0, du, nx + i0, ny + i0, nz + i0, weight + i0, sum_i,
+                        angle_buffer.data());
     }
     for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
+      float* sum_j = sum_row(v + dv);
       for (int du = -radius; du <= radius; ++du) {
         const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
         const std::size_t j0 = i0 + static_cast<std::size_t>(dv) * w + du;
         AccumulateOtherRow(u_begin, u_end, nx + i0, ny + i0, nz + i0, weight + i0, nx + j0,
-                           ny + j0, nz + j0, weight + j0, sum + i0, sum + j0);
+                           ny + j0, nz + j0, weight + j0, sum_i, sum_j + du);
       }
     }
-  }
-  NeighbourCounts(w, h, radius, weight, count);
-  beta->resize(n);
-  float* out = beta->data();
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] = weight[i] > 0 ? (count[i] > 0 ? sum[i] / count[i] : 0.0f) : kNaN;
+    BetaRow(w, sum_i, counts.Next(), weight + i0, beta->data() + i0);
   }
 }
 
