@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/core/simd_clones.h"
+
 namespace sg {
 namespace {
 
@@ -35,7 +37,7 @@ static_assert(sizeof(Moments) == 10 * sizeof(double));
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
 // Beside the moments, an integral of the depth-discontinuity mask tells
 // whether a window holds an edge pixel. An invalid point adds zeros.
-__attribute__((target_clones("avx2", "default"))) void BuildIntegralRow(
+SG_SIMD_CLONES void BuildIntegralRow(
     int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
     const Moments* __restrict above, Moments* __restrict cur,
     const std::int32_t* __restrict edge_above, std::int32_t* __restrict edge_cur) {
@@ -137,7 +139,7 @@ struct RowScratch {
 // distance to the nearest edge pixel minus one); then the covariance of a
 // clean window with enough valid points. Pixels with no clean window at the
 // smallest half-size are marked pending (filled from a neighbour later).
-__attribute__((target_clones("avx2", "default"))) void WindowCovariances(
+SG_SIMD_CLONES void WindowCovariances(
     const RowWindows& g, const Eigen::Vector3f* __restrict p,
     std::uint8_t* __restrict pending, RowScratch* s) {
   const int w = g.width;
@@ -194,7 +196,7 @@ __attribute__((target_clones("avx2", "default"))) void WindowCovariances(
 // (Every array is a parameter of its own: GCC vectorises this loop only when
 // it sees each one as a distinct restrict pointer. The AoS output is written
 // by the caller: interleaved stores stop the vectorisation.)
-__attribute__((target_clones("avx2", "default"))) void RowNormals(
+SG_SIMD_CLONES void RowNormals(
     int w, const float* __restrict cov_a, const float* __restrict cov_b,
     const float* __restrict cov_c, const float* __restrict cov_d,
     const float* __restrict cov_e, const float* __restrict cov_f,
@@ -243,6 +245,14 @@ __attribute__((target_clones("avx2", "default"))) void RowNormals(
   }
 }
 
+// The row's SoA normals into the AoS output (x0 y0 z0 x1 ...): a separate
+// clone, since GCC vectorises the interleaving stores (with permutes) only
+// in a loop of their own.
+SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float* __restrict y,
+                                  const float* __restrict z, float* __restrict xyz) {
+  for (int u = 0; u < w; ++u) xyz[3 * u] = x[u], xyz[3 * u + 1] = y[u], xyz[3 * u + 2] = z[u];
+}
+
 // 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
 // discontinuity; false when either depth is NaN (the comparison fails).
 inline std::uint8_t Jump(float zi, float zj, float factor) {
@@ -252,7 +262,7 @@ inline std::uint8_t Jump(float zi, float zj, float factor) {
 // Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
 // down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
 // over the depths (stride 3 in the xyz array) so it vectorises.
-__attribute__((target_clones("avx2", "default"))) void RowJumps(
+SG_SIMD_CLONES void RowJumps(
     int w, const float* __restrict xyz, const float* __restrict below, float factor,
     std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
   for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);
@@ -391,8 +401,7 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
                scratch.has_window.data(), p->data(), nx, nx + w, nx + 2 * w,
                out->curvature.data() + row);
-    // Interleaved stores do not vectorise; the copy into the output is apart.
-    for (int u = 0; u < w; ++u) out->normals[row + u] = {nx[u], nx[w + u], nx[2 * w + u]};
+    InterleaveRow(w, nx, nx + w, nx + 2 * w, out->normals[row].data());
   }
   FillNearEdges(frame, options.max_depth_change_factor,
                 options.max_half_window_px + 1, &pending, out);

@@ -1,10 +1,13 @@
 #include "algorithms/surfels/point_features.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
+#include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/fast_angles.h"
 
 namespace sg {
@@ -18,7 +21,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // arrays form with zeros and a zero weight at invalid pixels, so the loops
 // have no branches and vectorise; cloned for AVX2 (dispatched at load time,
 // no FMA, so both versions give the same bits).
-__attribute__((target_clones("avx2", "default"))) void AccumulateSameRow(
+SG_SIMD_CLONES void AccumulateSameRow(
     int u_begin, int u_end, std::size_t i0, std::size_t j0,
     const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
     const float* __restrict weight, float* __restrict sum, float* __restrict angle) {
@@ -36,7 +39,7 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateSameRow(
 // The same for an offset (dv, du) with dv > 0: the i-side (row v) and the
 // j-side (row v + dv) are disjoint, so one loop adds to both (each sum
 // receives its terms in the same order as with separate loops).
-__attribute__((target_clones("avx2", "default"))) void AccumulateOtherRow(
+SG_SIMD_CLONES void AccumulateOtherRow(
     int u_begin, int u_end, const float* __restrict nxi, const float* __restrict nyi,
     const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
     const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
@@ -51,39 +54,62 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateOtherRow(
 
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
-// 0/1 weights (exact in float), instead of a count per pixel pair.
-void NeighbourCounts(int w, int h, int radius, const float* weight, float* count) {
-  thread_local std::vector<float> column_buffer, prefix_buffer;
-  column_buffer.assign(w, 0.0f), prefix_buffer.resize(w + 1);
-  float* column = column_buffer.data();
-  float* prefix = prefix_buffer.data();
-  for (int r = 0; r < std::min(h, radius); ++r) {
-    for (int u = 0; u < w; ++u) column[u] += weight[static_cast<std::size_t>(r) * w + u];
+// 0/1 weights (exact in float), instead of a count per pixel pair. Row by
+// row: Next() gives the counts of rows 0, 1, ... in turn.
+class NeighbourCounts {
+ public:
+  NeighbourCounts(int w, int h, int radius, const float* weight)
+      : w_(w), h_(h), radius_(radius), weight_(weight) {
+    thread_local std::vector<float> buffer;
+    buffer.assign(3 * static_cast<std::size_t>(w) + 1, 0.0f);
+    column_ = buffer.data(), prefix_ = column_ + w, count_ = prefix_ + w + 1;
+    for (int r = 0; r < std::min(h, radius); ++r) {
+      for (int u = 0; u < w; ++u) column_[u] += weight[static_cast<std::size_t>(r) * w + u];
+    }
   }
-  for (int v = 0; v < h; ++v) {
+  // Counts of the next row (valid until the next call).
+  const float* Next() {
+    const int v = v_++, w = w_, radius = radius_;
     // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (v + radius < h) {
-      const float* add = weight + static_cast<std::size_t>(v + radius) * w;
-      for (int u = 0; u < w; ++u) column[u] += add[u];
+    if (v + radius < h_) {
+      const float* add = weight_ + static_cast<std::size_t>(v + radius) * w;
+      for (int u = 0; u < w; ++u) column_[u] += add[u];
     }
     if (v - radius - 1 >= 0) {
-      const float* drop = weight + static_cast<std::size_t>(v - radius - 1) * w;
-      for (int u = 0; u < w; ++u) column[u] -= drop[u];
+      const float* drop = weight_ + static_cast<std::size_t>(v - radius - 1) * w;
+      for (int u = 0; u < w; ++u) column_[u] -= drop[u];
     }
-    prefix[0] = 0.0f;
-    for (int u = 0; u < w; ++u) prefix[u + 1] = prefix[u] + column[u];
-    const std::size_t row = static_cast<std::size_t>(v) * w;
+    prefix_[0] = 0.0f;
+    for (int u = 0; u < w; ++u) prefix_[u + 1] = prefix_[u] + column_[u];
+    const float* centre = weight_ + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
       const int u0 = std::max(0, u - radius), u1 = std::min(w, u + radius + 1);
-      count[row + u] = prefix[u1] - prefix[u0] - weight[row + u];
+      count_[u] = prefix_[u1] - prefix_[u0] - centre[u];
     }
+    return count_;
+  }
+
+ private:
+  int w_, h_, radius_;
+  const float* weight_;
+  float *column_, *prefix_, *count_;
+  int v_ = 0;
+};
+
+// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
+// NaN at an invalid pixel. Clears the row's sums for their next use.
+SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
+                            const float* __restrict weight, float* __restrict beta) {
+  for (int u = 0; u < w; ++u) {
+    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
+    sum[u] = 0.0f;
   }
 }
 
 // Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
 // free so it vectorises: the atan2 form of Eq. 4 equals acos of the cosine
 // for unit vectors.
-__attribute__((target_clones("avx2", "default"))) void SoaNormalsAndGamma(
+SG_SIMD_CLONES void SoaNormalsAndGamma(
     std::size_t n, const Eigen::Vector3f* __restrict points,
     const Eigen::Vector3f* __restrict normals, float* __restrict nx, float* __restrict ny,
     float* __restrict nz, float* __restrict weight, float* __restrict gamma,
@@ -105,33 +131,35 @@ __attribute__((target_clones("avx2", "default"))) void SoaNormalsAndGamma(
 void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
                  const float* nz, const float* weight, std::vector<float>* beta) {
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  // Per-thread accumulators reused across frames (no allocation and page
-  // faults per call); cleared, since every pixel accumulates into them.
-  thread_local std::vector<float> sum_buffer, count_buffer, angle_buffer;
-  sum_buffer.assign(n, 0.0f), count_buffer.resize(n), angle_buffer.resize(w);
-  float* sum = sum_buffer.data();
-  float* count = count_buffer.data();
+  beta->resize(n);
+  // The sums of rows v .. v + radius only, in a ring (per thread, reused
+  // across frames): processing row v adds its pairs to rows v .. v + radius,
+  // so row v is complete after it and its slot is free for row v + radius + 1.
+  // Every sum receives its terms in the same order as with frame-sized sums.
+  const int ring = radius + 1;
+  thread_local std::vector<float> sum_buffer, angle_buffer;
+  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f), angle_buffer.resize(w);
+  auto sum_row = [&](int v) { return sum_buffer.data() + static_cast<std::size_t>(v % ring) * w; };
+  NeighbourCounts counts(w, h, radius, weight);
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
   for (int v = 0; v < h; ++v) {
     const std::size_t i0 = static_cast<std::size_t>(v) * w;
+    float* sum_i = sum_row(v);
     for (int du = 1; du <= radius; ++du) {
-      AccumulateSameRow(0, w - du, i0, i0 + du, nx, ny, nz, weight, sum, angle_buffer.data());
+      AccumulateSameRow(0, w - du, 0, du, nx + i0, ny + i0, nz + i0, weight + i0, sum_i,
+                        angle_buffer.data());
     }
     for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
+      float* sum_j = sum_row(v + dv);
       for (int du = -radius; du <= radius; ++du) {
         const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
         const std::size_t j0 = i0 + static_cast<std::size_t>(dv) * w + du;
         AccumulateOtherRow(u_begin, u_end, nx + i0, ny + i0, nz + i0, weight + i0, nx + j0,
-                           ny + j0, nz + j0, weight + j0, sum + i0, sum + j0);
+                           ny + j0, nz + j0, weight + j0, sum_i, sum_j + du);
       }
     }
-  }
-  NeighbourCounts(w, h, radius, weight, count);
-  beta->resize(n);
-  float* out = beta->data();
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] = weight[i] > 0 ? (count[i] > 0 ? sum[i] / count[i] : 0.0f) : kNaN;
+    BetaRow(w, sum_i, counts.Next(), weight + i0, beta->data() + i0);
   }
 }
 
@@ -141,7 +169,7 @@ namespace {
 
 // OpenCV's 8-bit Lab rescaled to L in [0, 100] and a, b centred on 0; NaN
 // where `valid` is given and 0.
-__attribute__((target_clones("avx2", "default"))) void RescaleLab(
+SG_SIMD_CLONES void RescaleLab(
     std::size_t n, const std::uint8_t* __restrict lab8, const std::uint8_t* __restrict valid,
     float* __restrict lab) {
   for (std::size_t i = 0; i < n; ++i) {
