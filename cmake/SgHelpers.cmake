@@ -37,6 +37,10 @@ function(sg_add_test name)
                         GTest::gmock_main sg_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "SG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # After the discovered tests: their expected costs, so that ctest -j starts
+  # the slow ones first even without cost data (tests/test_costs.cmake).
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               "${PROJECT_SOURCE_DIR}/tests/test_costs.cmake")
 endfunction()
 
 # sg_add_benchmark(<name> SOURCES ... LIBS ...)
