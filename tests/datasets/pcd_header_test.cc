@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -241,19 +242,28 @@ TEST(PcdHeaderTest, MissingFileIsNotFound) {
   EXPECT_THAT(s.message(), HasSubstr("missing.pcd: no such file"));
 }
 
+// Every shared cloud (45 osd-learn + 2 real): organized 640x480, binary
+// compressed. (`info` prints the same header for one cloud of each folder
+// in InfoCommandTest.SharedDataCloudsAre640x480Organized.)
 TEST(PcdHeaderTest, SharedDataHeadersAre640x480Organized) {
   SG_REQUIRE_SHARED_DATA(data);
-  for (const char* name :
-       {"osd-learn/learn0.pcd", "real/milk_cartoon_all_small_clorox.pcd"}) {
-    PcdHeaderInfo info;
-    const Status s = Parse((data / name).string(), &info);
-    ASSERT_TRUE(s.ok()) << s.ToString();
-    EXPECT_EQ(info.width, 640);
-    EXPECT_EQ(info.height, 480);
-    EXPECT_EQ(info.encoding, PcdEncoding::kBinaryCompressed);
-    EXPECT_GT(info.compressed_bytes, 0u);
-    EXPECT_EQ(info.uncompressed_bytes, 640u * 480 * info.PointStepBytes());
+  int count = 0;
+  for (const char* sub : {"osd-learn", "real"}) {
+    for (const auto& e : std::filesystem::directory_iterator(data / sub)) {
+      if (e.path().extension() != ".pcd") continue;
+      ++count;
+      PcdHeaderInfo info;
+      const Status s = Parse(e.path().string(), &info);
+      ASSERT_TRUE(s.ok()) << s.ToString();
+      EXPECT_EQ(info.width, 640) << e.path();
+      EXPECT_EQ(info.height, 480) << e.path();
+      EXPECT_EQ(info.encoding, PcdEncoding::kBinaryCompressed) << e.path();
+      EXPECT_GT(info.compressed_bytes, 0u) << e.path();
+      EXPECT_EQ(info.uncompressed_bytes, 640u * 480 * info.PointStepBytes())
+          << e.path();
+    }
   }
+  EXPECT_EQ(count, 47);
 }
 
 }  // namespace

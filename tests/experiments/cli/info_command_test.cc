@@ -136,16 +136,16 @@ TEST(InfoCommandTest, DepthRgbSizeMismatchIsAOneLineError) {
   ExpectOneLineFailure(dir.File("s_depth.tiff"), "but RGB image", dir);
 }
 
+// One cloud of each shared folder through the binary. That each of the 47
+// clouds has this header is checked in-process by datasets_tests'
+// PcdHeaderTest.SharedDataHeadersAre640x480Organized: 47 runs of the binary
+// cost ~20 s of CI for one code path.
 TEST(InfoCommandTest, SharedDataCloudsAre640x480Organized) {
   SG_REQUIRE_SHARED_DATA(data);
   testing::ScratchDir dir;
-  std::vector<fs::path> inputs;
-  for (const char* sub : {"osd-learn", "real"}) {
-    for (const auto& e : fs::directory_iterator(data / sub)) {
-      if (e.path().extension() == ".pcd") inputs.push_back(e.path());
-    }
-  }
-  EXPECT_EQ(inputs.size(), 47u);
+  const std::vector<fs::path> inputs = {
+      data / "osd-learn" / "learn0.pcd",
+      data / "real" / "milk_cartoon_all_small_clorox.pcd"};
   for (const fs::path& p : inputs) {
     const testing::CliResult r = testing::RunCli({"info", p.string()}, dir);
     EXPECT_EQ(r.exit_code, 0) << p << ": " << r.err;
