@@ -17,11 +17,11 @@ TEST(QuickshiftSegmenterTest, TwoColourImageSplitsAlongTheEdge) {
   QuickshiftOptions o;
   o.kernel_size = 3.0;
   o.max_dist = 20.0;
-  const Frame f = TwoColourFrame(330);
+  const Frame f = TwoColourFrame(165, testing::HalfResolution());
   SegmentationResult r;
   Status s = QuickshiftSegmenter(o).Segment(f, &r);
   ASSERT_TRUE(s.ok()) << s.ToString();
-  EXPECT_EQ(SegmentsStraddling(r.surfel_labels, 330), 0) << r.message;
+  EXPECT_EQ(SegmentsStraddling(r.surfel_labels, 165), 0) << r.message;
   const int forest_trees = r.surfel_labels.CountSegments();
   EXPECT_GE(forest_trees, 2);
 
@@ -29,13 +29,13 @@ TEST(QuickshiftSegmenterTest, TwoColourImageSplitsAlongTheEdge) {
   SegmentationResult cut;
   s = QuickshiftSegmenter(o).Segment(f, &cut);
   ASSERT_TRUE(s.ok()) << s.ToString();
-  EXPECT_EQ(SegmentsStraddling(cut.surfel_labels, 330), 0);
+  EXPECT_EQ(SegmentsStraddling(cut.surfel_labels, 165), 0);
   EXPECT_GT(cut.surfel_labels.CountSegments(), forest_trees) << cut.message;
   EXPECT_LE(cut.surfel_labels.CountSegments(), forest_trees + 40) << cut.message;
 }
 
 TEST(QuickshiftSegmenterTest, GeometryChannelsSeparateAUniformlyColouredBox) {
-  const Frame f = testing::UniformGreyBoxFrame();
+  const Frame f = testing::UniformGreyBoxFrame(testing::HalfResolution());
   const LabelImage& gt = *f.ground_truth.object_labels;
   QuickshiftOptions o;
   o.kernel_size = 3.0;

@@ -10,10 +10,25 @@
 
 namespace sg::baselines::testing {
 
+// The test scenes' view at half resolution (320 x 240, focal length and
+// principal point halved): the same scene with a quarter of the pixels, for
+// the known-answer tests of the slow segmenters (quick shift).
+inline synth::TestSceneOptions HalfResolution() {
+  synth::TestSceneOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.intrinsics.fx_px *= 0.5f;
+  o.intrinsics.fy_px *= 0.5f;
+  o.intrinsics.cx_px = 159.5f;
+  o.intrinsics.cy_px = 119.5f;
+  return o;
+}
+
 // The box-on-table scene (valid geometry everywhere it is seen), repainted
 // red left of column `edge_u` and blue from it on.
-inline Frame TwoColourFrame(int edge_u = 320) {
-  Frame f = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
+inline Frame TwoColourFrame(int edge_u = 320,
+                            const synth::TestSceneOptions& options = {}) {
+  Frame f = synth::MakeBoxOnTable(synth::BoxView::kFaceOn, options);
   for (int v = 0; v < f.height; ++v) {
     for (int u = 0; u < f.width; ++u) {
       f.colors[static_cast<std::size_t>(v) * f.width + u] =
@@ -38,8 +53,8 @@ inline int SegmentsStraddling(const LabelImage& labels, int edge_u) {
 }
 
 // The box-on-table scene painted one grey: only geometry separates the box.
-inline Frame UniformGreyBoxFrame() {
-  Frame f = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
+inline Frame UniformGreyBoxFrame(const synth::TestSceneOptions& options = {}) {
+  Frame f = synth::MakeBoxOnTable(synth::BoxView::kFaceOn, options);
   for (Rgb8& c : f.colors) c = Rgb8{128, 128, 128};
   return f;
 }
