@@ -19,8 +19,10 @@ list(APPEND SG_DATASETS_SOURCES
   osd.cc
   wrgbd.cc)
 
-# Live (OpenNI2) and recorded (PCD directory) streams on PCL's grabbers.
-list(APPEND SG_DATASETS_SOURCES grabber_stream.cc)
+# Live (OpenNI2) and recorded (PCD directory) streams on PCL's grabbers: a
+# library of their own (sg::datasets_stream), linked by the `stream` command
+# only, so the targets that never stream (the ASan subset) do not build it.
+list(APPEND SG_DATASETS_STREAM_SOURCES grabber_stream.cc)
 
 # PCL console verbosity for the executable (pcl_console.h).
 list(APPEND SG_DATASETS_SOURCES pcl_console.cc)
