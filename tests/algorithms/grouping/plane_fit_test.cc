@@ -26,17 +26,20 @@ std::vector<Eigen::Vector3f> NoisyPlane(const Eigen::Vector3f& normal,
   return pts;
 }
 
-// The textbook fit, independent of CGAL: SVD of the centred points.
+// The textbook fit, independent of CGAL: SVD of the centred points M, here
+// of the 3 x 3 scatter matrix M^T M (same right singular vectors; a fixed
+// size SVD compiles in a fraction of the time of a dynamic-size one).
 void EigenFit(const std::vector<Eigen::Vector3f>& pts, Eigen::Vector3d* n,
               double* offset) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const auto& p : pts) c += p.cast<double>();
   c /= pts.size();
-  Eigen::MatrixXd m(pts.size(), 3);
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    m.row(i) = (pts[i].cast<double>() - c).transpose();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) {
+    const Eigen::Vector3d d = p.cast<double>() - c;
+    scatter += d * d.transpose();
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinV);
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(scatter, Eigen::ComputeFullV);
   *n = svd.matrixV().col(2);
   if (n->dot(-c) < 0) *n = -*n;
   *offset = -n->dot(c);
