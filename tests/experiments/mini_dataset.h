@@ -110,22 +110,28 @@ inline std::string DropTimingColumns(const std::string& csv) {
   return out;
 }
 
-// aggregate.csv / summary.csv rows without those of timing metrics.
-inline std::string DropTimingRows(const std::string& csv) {
+// The lines of `text` for which keep(line) is true (line without its '\n'),
+// each ended by '\n' (also the last one, when the text lacks it).
+template <typename Keep>
+std::string KeepLines(const std::string& text, Keep keep) {
   std::string out;
   std::size_t start = 0;
-  while (start < csv.size()) {
-    std::size_t end = csv.find('\n', start);
-    if (end == std::string::npos) end = csv.size();
-    const std::string line = csv.substr(start, end - start);
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
     start = end + 1;
-    if (line.find("time_ms,") != std::string::npos ||
-        line.find("cpu_ms,") != std::string::npos) {
-      continue;
-    }
-    out += line + "\n";
+    if (keep(line)) out += line + "\n";
   }
   return out;
+}
+
+// aggregate.csv / summary.csv rows without those of timing metrics.
+inline std::string DropTimingRows(const std::string& csv) {
+  return KeepLines(csv, [](const std::string& line) {
+    return line.find("time_ms,") == std::string::npos &&
+           line.find("cpu_ms,") == std::string::npos;
+  });
 }
 
 }  // namespace sg::testing

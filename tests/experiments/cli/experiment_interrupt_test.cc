@@ -172,28 +172,19 @@ std::string WithoutTimings(const std::string& relative, std::string text,
     return testing::DropTimingRows(testing::DropTimingColumns(text));
   }
   if (!EndsWith(relative, ".json")) return text;
-  std::string out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    start = end + 1;
+  return testing::KeepLines(text, [](const std::string& line) {
     // result.json / experiment.json: one "..._ms" key per line;
     // aggregate.json: one row object per line, named by its metric.
-    if (line.find("_ms\": ") != std::string::npos) continue;
+    if (line.find("_ms\": ") != std::string::npos) return false;
     // experiment.json's "jobs" records the invocation, not a result; the
     // git revision is read from the source tree when a run starts (a commit
     // during the test would change it).
-    if (line.rfind("  \"jobs\": ", 0) == 0) continue;
-    if (line.rfind("  \"git_revision\": ", 0) == 0) continue;
-    if (line.rfind("  \"git_dirty\": ", 0) == 0) continue;
-    if (line.find("\"metric\": \"time_ms\"") != std::string::npos ||
-        line.find("\"metric\": \"cpu_ms\"") != std::string::npos)
-      continue;
-    out += line + "\n";
-  }
-  return out;
+    if (line.rfind("  \"jobs\": ", 0) == 0) return false;
+    if (line.rfind("  \"git_revision\": ", 0) == 0) return false;
+    if (line.rfind("  \"git_dirty\": ", 0) == 0) return false;
+    return line.find("\"metric\": \"time_ms\"") == std::string::npos &&
+           line.find("\"metric\": \"cpu_ms\"") == std::string::npos;
+  });
 }
 
 // Whether a file written by the runner is whole: it parses, and a text
