@@ -123,27 +123,31 @@ struct RowWindows {
 // window covariance (a b c / b d e / c e f) and whether the pixel has a
 // clean, dense window.
 struct RowScratch {
-  std::vector<float> cov;  // 6 arrays of `width`: a, b, c, d, e, f
+  std::vector<double> sums;  // 10 arrays of `width`: N, X, Y, Z, XX, XY, XZ, YY, YZ, ZZ
+  std::vector<float> cov;    // 6 arrays of `width`: a, b, c, d, e, f
   std::vector<float> has_window;  // 0/1 as float: mixing bytes and floats stops GCC
   std::vector<float> normal;      // 3 arrays of `width`: x, y, z (NaN: no normal)
   void Resize(int w) {
+    sums.resize(10 * static_cast<std::size_t>(w));
     cov.resize(6 * static_cast<std::size_t>(w));
     has_window.resize(w);
     normal.resize(3 * static_cast<std::size_t>(w));
   }
 };
 
-// Pass 1 of an output row (scalar: each pixel has its own window): the
+// Pass 1a of an output row (scalar: each pixel has its own window): the
 // depth-dependent half-size, shrunk until the window holds no
 // discontinuity pixel, hence neither side of any jump (the chessboard
-// distance to the nearest edge pixel minus one); then the covariance of a
-// clean window with enough valid points. Pixels with no clean window at the
-// smallest half-size are marked pending (filled from a neighbour later).
-SG_SIMD_CLONES void WindowCovariances(
+// distance to the nearest edge pixel minus one); then the moments of a
+// clean window with enough valid points, into the SoA sums (pass 1b turns
+// them into covariances, vectorised across pixels). Pixels with no clean
+// window at the smallest half-size are marked pending (filled from a
+// neighbour later).
+SG_SIMD_CLONES void WindowSums(
     const RowWindows& g, const Eigen::Vector3f* __restrict p,
     std::uint8_t* __restrict pending, RowScratch* s) {
   const int w = g.width;
-  float* __restrict cov = s->cov.data();
+  double* __restrict sums = s->sums.data();
   float* __restrict has = s->has_window.data();
   for (int u = 0; u < w; ++u) {
     has[u] = 0.0f;
@@ -172,16 +176,31 @@ SG_SIMD_CLONES void WindowCovariances(
     if (m0[0] < 3 || m0[0] < g.min_valid_fraction * area) continue;
     const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
     const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
-    // The covariance needs double for the subtraction; the rest is float.
-    const double inv = 1.0 / m0[0];
-    const double mx = m0[1] * inv, my = m0[2] * inv, mz = m0[3] * inv;
-    cov[u] = static_cast<float>(m1[0] * inv - mx * mx);
-    cov[w + u] = static_cast<float>(m1[1] * inv - mx * my);
-    cov[2 * w + u] = static_cast<float>(m1[2] * inv - mx * mz);
-    cov[3 * w + u] = static_cast<float>(m1[3] * inv - my * my);
-    cov[4 * w + u] = static_cast<float>(m2[0] * inv - my * mz);
-    cov[5 * w + u] = static_cast<float>(m2[1] * inv - mz * mz);
+    for (int k = 0; k < 4; ++k) sums[k * w + u] = m0[k], sums[(4 + k) * w + u] = m1[k];
+    sums[8 * w + u] = m2[0], sums[9 * w + u] = m2[1];
     has[u] = 1.0f;
+  }
+}
+
+// Pass 1b, vectorised across the pixels of the row: the covariance of each
+// window from its moments (double for the subtraction, the result float).
+// Pixels without a window (has_window 0) compute garbage that pass 2 masks.
+SG_SIMD_CLONES void CovariancesFromSums(
+    int w, const double* __restrict n, const double* __restrict sx,
+    const double* __restrict sy, const double* __restrict sz, const double* __restrict sxx,
+    const double* __restrict sxy, const double* __restrict sxz, const double* __restrict syy,
+    const double* __restrict syz, const double* __restrict szz, float* __restrict a,
+    float* __restrict b, float* __restrict c, float* __restrict d, float* __restrict e,
+    float* __restrict f) {
+  for (int u = 0; u < w; ++u) {
+    const double inv = 1.0 / n[u];
+    const double mx = sx[u] * inv, my = sy[u] * inv, mz = sz[u] * inv;
+    a[u] = static_cast<float>(sxx[u] * inv - mx * mx);
+    b[u] = static_cast<float>(sxy[u] * inv - mx * my);
+    c[u] = static_cast<float>(sxz[u] * inv - mx * mz);
+    d[u] = static_cast<float>(syy[u] * inv - my * my);
+    e[u] = static_cast<float>(syz[u] * inv - my * mz);
+    f[u] = static_cast<float>(szz[u] * inv - mz * mz);
   }
 }
 
@@ -394,8 +413,12 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     }
     const std::size_t row = static_cast<std::size_t>(v) * w;
     const Eigen::Vector3f* p = frame.points.data() + row;
-    WindowCovariances(g, p, pending.data() + row, &scratch);
-    const float* cov = scratch.cov.data();
+    WindowSums(g, p, pending.data() + row, &scratch);
+    const double* m = scratch.sums.data();
+    float* cov = scratch.cov.data();
+    CovariancesFromSums(w, m, m + w, m + 2 * w, m + 3 * w, m + 4 * w, m + 5 * w, m + 6 * w,
+                        m + 7 * w, m + 8 * w, m + 9 * w, cov, cov + w, cov + 2 * w,
+                        cov + 3 * w, cov + 4 * w, cov + 5 * w);
     float* nx = scratch.normal.data();
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
