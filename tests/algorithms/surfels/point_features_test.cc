@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
+#include <string>
 
+#include "algorithms/surfels/surfel_options.h"
+#include "datasets/pcd_io.h"
+#include "datasets/synthetic/test_scenes.h"
 #include "tests/support/analytic_scene.h"
+#include "tests/support/test_data.h"
 
 namespace sg {
 namespace {
@@ -96,6 +103,63 @@ TEST(PointFeaturesTest, InvalidPixelsAreNaNAndBadInputFails) {
   EXPECT_EQ(ComputePointFeatures(frame, normals, 4, &f).code(), StatusCode::kInvalidArgument);
   normals.width = 31;
   EXPECT_EQ(ComputePointFeatures(frame, normals, 5, &f).code(), StatusCode::kInvalidArgument);
+}
+
+// Eq. 3 written plainly, per pixel, in double with std::acos: the mean
+// angle to the valid normals of the sigma x sigma window (centre excluded,
+// clipped at the image border), 0 without one, NaN at an invalid pixel.
+// Rows with v % row_step == 0 are checked (every ring slot of the kernel's
+// sums is among them for any step not a multiple of sigma / 2 + 1).
+void ExpectBetaAsPlainEq3(const Frame& frame, const std::string& name, int row_step) {
+  const SurfelOptions o;
+  NormalImage normals;
+  PointFeatures f;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, o.normals, &normals).ok()) << name;
+  ASSERT_TRUE(ComputePointFeatures(frame, normals, o.sigma_px, &f).ok()) << name;
+  const int w = frame.width, h = frame.height, r = o.sigma_px / 2;
+  auto valid = [&](std::size_t i) { return frame.IsValidPoint(frame.points[i]) && normals.IsValid(i); };
+  double max_error = 0;
+  std::size_t checked = 0;
+  for (int v = 0; v < h; v += row_step) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      if (!valid(i)) {
+        ASSERT_TRUE(std::isnan(f.beta_rad[i])) << name << " pixel " << i;
+        continue;
+      }
+      double sum = 0;
+      int count = 0;
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
+        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
+          const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
+          if (j == i || !valid(j)) continue;
+          const double d = normals.normals[i].cast<double>().dot(normals.normals[j].cast<double>());
+          sum += std::acos(std::clamp(d, -1.0, 1.0)), ++count;
+        }
+      }
+      const double expected = count > 0 ? sum / count : 0.0;
+      max_error = std::max(max_error, std::abs(expected - f.beta_rad[i]));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked * row_step, frame.size() / 4) << name;
+  // fast_angles.h's acos is within 6.8e-5 rad of std::acos, but the kernel's
+  // cosine is a float dot product: near 1, where acos is steepest, its
+  // rounding (~6e-8) moves the angle by up to ~3.5e-4 rad.
+  EXPECT_LT(max_error, 5e-4) << name;
+}
+
+TEST(PointFeaturesTest, BetaEqualsAPlainEq3OnRealAndGeneratedFrames) {
+  synth::TestSceneOptions noisy;
+  noisy.sensor_model = synth::SensorModelOptions();
+  noisy.seed = 5;
+  noisy.width = 320, noisy.height = 240;  // the centre of the Kinect image
+  noisy.intrinsics.cx_px -= 160, noisy.intrinsics.cy_px -= 120;
+  ExpectBetaAsPlainEq3(synth::MakeSmallBoxOnBox(noisy), "generated small box on box", 1);
+  SG_REQUIRE_SHARED_DATA(data);
+  Frame frame;
+  ASSERT_TRUE(ReadPcd((data / "osd-learn" / "learn0.pcd").string(), &frame).ok());
+  ExpectBetaAsPlainEq3(frame, "learn0", 4);
 }
 
 }  // namespace
