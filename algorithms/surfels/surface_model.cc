@@ -10,36 +10,94 @@
 namespace sg {
 namespace {
 
-// One point's residuals (r_d, r_n) against the plane (n, offset):
-// r_d = (n . p + offset) / s_d, r_n = (n - n_i) / s_n. Analytic Jacobians:
-// d r_d / d n = p / s_d, d r_d / d offset = 1 / s_d, d r_n / d n = I / s_n.
-class PlanePointCost final : public ceres::SizedCostFunction<4, 3, 1> {
+// The robust loss is applied inside the cost functions, one residual block
+// per surfel (not one per point): Ceres' per-block bookkeeping (validity
+// checks, loss correction, Jacobian scatter) cost ~1 400 instructions per
+// point and evaluation, 20x the residual itself. Each point's 4-vector
+// r = (r_d, r_n) is scaled to r~ = w(s) r with s = |r|^2 and
+// w(s) = sqrt(rho(s) / s), so |r~|^2 = rho(s) and Ceres' cost
+// 1/2 sum |r~|^2 is the robust cost 1/2 sum rho(s_i) exactly, as with a
+// per-point LossFunction; the Jacobian is the exact one of r~,
+// dr~ = (w I + 2 w'(s) r r^T) dr (a Gauss-Newton model of the same cost,
+// not Triggs' correction, so the LM path, not the objective, differs).
+void RobustScale(RobustLoss loss, double s, double* w, double* dw_ds) {
+  double g, dg;  // g = rho(s) / s = w^2 and dg/ds
+  if (loss == RobustLoss::kCauchy) {
+    if (s < 1e-5) {  // series of log1p(s) / s: no 0 / 0
+      g = 1.0 - s / 2.0 + s * s / 3.0;
+      dg = -0.5 + 2.0 * s / 3.0;
+    } else {
+      const double l = std::log1p(s);
+      g = l / s;
+      dg = (s / (1.0 + s) - l) / (s * s);
+    }
+  } else if (s <= 1.0) {
+    g = 1.0, dg = 0.0;
+  } else {
+    const double r = std::sqrt(s);
+    g = (2.0 * r - 1.0) / s;
+    dg = (1.0 - r) / (s * s);
+  }
+  *w = std::sqrt(g);
+  *dw_ds = dg / (2.0 * *w);
+}
+
+// Scales one point's residuals r (4) and, when jac is given, its 4 x P
+// row-major Jacobian in place (RobustScale above).
+template <int P>
+void ApplyRobustScale(RobustLoss loss, double* r, double* jac) {
+  const double s = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+  double w, dw;
+  RobustScale(loss, s, &w, &dw);
+  if (jac != nullptr) {
+    double rj[P];  // r^T J
+    for (int c = 0; c < P; ++c) {
+      rj[c] = r[0] * jac[c] + r[1] * jac[P + c] + r[2] * jac[2 * P + c] + r[3] * jac[3 * P + c];
+    }
+    for (int k = 0; k < 4; ++k) {
+      for (int c = 0; c < P; ++c) jac[k * P + c] = w * jac[k * P + c] + 2.0 * dw * r[k] * rj[c];
+    }
+  }
+  for (int k = 0; k < 4; ++k) r[k] *= w;
+}
+
+// The plane (n, offset) against every sample point: per point
+// r_d = (n . p + offset) / s_d, r_n = (n - n_i) / s_n, robustly scaled.
+// Analytic Jacobians: d r_d / d n = p / s_d, d r_d / d offset = 1 / s_d,
+// d r_n / d n = I / s_n.
+class PlaneSampleCost final : public ceres::CostFunction {
  public:
-  PlanePointCost(const FitPoint* point, double inv_sn) : point_(point), inv_sn_(inv_sn) {}
-  bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
-    const Eigen::Vector3d& p = point_->p;
-    const double s = point_->inv_sd;
+  PlaneSampleCost(const std::vector<FitPoint>* points, double inv_sn, RobustLoss loss)
+      : points_(points), inv_sn_(inv_sn), loss_(loss) {
+    set_num_residuals(4 * static_cast<int>(points->size()));
+    mutable_parameter_block_sizes()->assign({3, 1});
+  }
+  bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     const double* n = x[0];
-    r[0] = (n[0] * p.x() + n[1] * p.y() + n[2] * p.z() + x[1][0]) * s;
-    for (int c = 0; c < 3; ++c) r[1 + c] = (n[c] - point_->n[c]) * inv_sn_;
-    if (jacobians != nullptr) {
-      if (jacobians[0] != nullptr) {  // 4 x 3, row-major
-        double* j = jacobians[0];
-        for (int c = 0; c < 3; ++c) j[c] = p[c] * s;
-        for (int k = 3; k < 12; ++k) j[k] = 0.0;
-        j[3] = j[7] = j[11] = inv_sn_;
-      }
-      if (jacobians[1] != nullptr) {
-        jacobians[1][0] = s;
-        jacobians[1][1] = jacobians[1][2] = jacobians[1][3] = 0.0;
+    const bool jac = jacobians != nullptr && jacobians[0] != nullptr && jacobians[1] != nullptr;
+    for (std::size_t i = 0; i < points_->size(); ++i) {
+      const FitPoint& q = (*points_)[i];
+      const Eigen::Vector3d& p = q.p;
+      const double s = q.inv_sd;
+      double* r = residuals + 4 * i;
+      r[0] = (n[0] * p.x() + n[1] * p.y() + n[2] * p.z() + x[1][0]) * s;
+      for (int c = 0; c < 3; ++c) r[1 + c] = (n[c] - q.n[c]) * inv_sn_;
+      double j[16] = {p.x() * s, p.y() * s, p.z() * s, s, inv_sn_, 0, 0, 0,
+                      0,         inv_sn_,   0,         0, 0,       0, inv_sn_, 0};
+      ApplyRobustScale<4>(loss_, r, jac ? j : nullptr);
+      if (!jac) continue;
+      for (int k = 0; k < 4; ++k) {
+        for (int c = 0; c < 3; ++c) jacobians[0][(4 * i + k) * 3 + c] = j[k * 4 + c];
+        jacobians[1][4 * i + k] = j[k * 4 + 3];
       }
     }
     return true;
   }
 
  private:
-  const FitPoint* point_;
+  const std::vector<FitPoint>* points_;
   double inv_sn_;
+  RobustLoss loss_;
 };
 
 // Height h and its gradient at local (x, y) for coefficients c.
@@ -50,22 +108,56 @@ void Height(const T* c, double x, double y, T* h, T* hx, T* hy) {
   *hy = c[1] * x + c[2] * (2.0 * y) + c[4];
 }
 
-// Quadric residuals (r_d, r_n) of a point in local coordinates (automatic
-// derivatives).
-struct QuadricPointCost {
-  const FitPoint* q;
-  double inv_sn;
-  template <typename T>
-  bool operator()(const T* c, T* r) const {
-    T h, hx, hy;
-    Height(c, q->p.x(), q->p.y(), &h, &hx, &hy);
-    const T inv = 1.0 / ceres::sqrt(1.0 + hx * hx + hy * hy);
-    r[0] = (q->p.z() - h) * inv * q->inv_sd;
-    r[1] = (-hx * inv - q->n.x()) * inv_sn;
-    r[2] = (-hy * inv - q->n.y()) * inv_sn;
-    r[3] = (inv - q->n.z()) * inv_sn;
+// Quadric residuals (r_d, r_n) of a point in local coordinates.
+template <typename T>
+void QuadricResiduals(const FitPoint& q, double inv_sn, const T* c, T* r) {
+  T h, hx, hy;
+  Height(c, q.p.x(), q.p.y(), &h, &hx, &hy);
+  const T inv = 1.0 / ceres::sqrt(1.0 + hx * hx + hy * hy);
+  r[0] = (q.p.z() - h) * inv * q.inv_sd;
+  r[1] = (-hx * inv - q.n.x()) * inv_sn;
+  r[2] = (-hy * inv - q.n.y()) * inv_sn;
+  r[3] = (inv - q.n.z()) * inv_sn;
+}
+
+// The quadric c0..c5 against every sample point (local coordinates),
+// robustly scaled; each point's Jacobian by forward-mode automatic
+// differentiation (ceres::Jet).
+class QuadricSampleCost final : public ceres::CostFunction {
+ public:
+  QuadricSampleCost(const std::vector<FitPoint>* local, double inv_sn, RobustLoss loss)
+      : local_(local), inv_sn_(inv_sn), loss_(loss) {
+    set_num_residuals(4 * static_cast<int>(local->size()));
+    mutable_parameter_block_sizes()->assign({6});
+  }
+  bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
+    using Jet = ceres::Jet<double, 6>;
+    const bool jac = jacobians != nullptr && jacobians[0] != nullptr;
+    Jet c[6];
+    for (int k = 0; k < 6; ++k) c[k] = Jet(x[0][k], k);
+    for (std::size_t i = 0; i < local_->size(); ++i) {
+      double* r = residuals + 4 * i;
+      if (!jac) {
+        QuadricResiduals(local_->at(i), inv_sn_, x[0], r);
+        ApplyRobustScale<6>(loss_, r, nullptr);
+        continue;
+      }
+      Jet rj[4];
+      QuadricResiduals(local_->at(i), inv_sn_, c, rj);
+      double* j = jacobians[0] + 24 * i;
+      for (int k = 0; k < 4; ++k) {
+        r[k] = rj[k].a;
+        for (int m = 0; m < 6; ++m) j[k * 6 + m] = rj[k].v[m];
+      }
+      ApplyRobustScale<6>(loss_, r, j);
+    }
     return true;
   }
+
+ private:
+  const std::vector<FitPoint>* local_;
+  double inv_sn_;
+  RobustLoss loss_;
 };
 
 double Rho(RobustLoss loss, double s) {
@@ -73,11 +165,6 @@ double Rho(RobustLoss loss, double s) {
   return s <= 1.0 ? s : 2.0 * std::sqrt(s) - 1.0;
 }
 
-ceres::Problem::Options ProblemOptions() {
-  ceres::Problem::Options o;
-  o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // one shared loss
-  return o;
-}
 
 }  // namespace
 
@@ -141,41 +228,41 @@ float GeometricCost(const SurfaceModel& model, const Eigen::Vector3f& p,
 struct SurfaceFitter::Impl {
   CeresRefinementOptions options;
   std::vector<FitPoint> points, local;
-  std::unique_ptr<ceres::LossFunction> loss;
   double n[3] = {0, 0, 1};
   double offset = 0.0;
   std::array<double, 6> c{};
-  ceres::Problem plane{ProblemOptions()};
+  ceres::Problem plane;
   std::unique_ptr<ceres::Problem> quadric;  // built on first use
   ceres::Solver::Options solver;
 
   Impl(const CeresRefinementOptions& o, int m) : options(o), points(m), local(m) {
-    if (o.loss == RobustLoss::kCauchy) loss = std::make_unique<ceres::CauchyLoss>(1.0);
-    else loss = std::make_unique<ceres::HuberLoss>(1.0);
     const double inv_sn = 1.0 / o.normal_scale_rad;
     plane.AddParameterBlock(n, 3, new ceres::SphereManifold<3>());
     plane.AddParameterBlock(&offset, 1);
-    for (const FitPoint& p : points) {
-      plane.AddResidualBlock(new PlanePointCost(&p, inv_sn), loss.get(), n, &offset);
-    }
-    solver.linear_solver_type = ceres::DENSE_QR;
+    plane.AddResidualBlock(new PlaneSampleCost(&points, inv_sn, o.loss), nullptr, n, &offset);
+    // One residual block of 4m rows and 3 or 6 columns: the normal
+    // equations (a 6 x 6 Cholesky) cost a fraction of a 192 x 6 QR, and the
+    // columns are already of comparable scale (no Jacobi scaling needed:
+    // LM's damping uses diag(J^T J) either way).
+    solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+    solver.jacobi_scaling = false;
     solver.max_num_iterations = o.max_solver_iterations;
     solver.num_threads = 1;
     solver.logging_type = ceres::SILENT;
-    // Relative tolerances well below what matters here (a 1e-4 change of a
-    // robust cost; parameters to ~1e-6, i.e. 1e-6 rad and microns).
-    solver.function_tolerance = 1e-4;
+    // Stop when an iteration lowers the robust cost by < 0.1 %: the robust
+    // fit converges linearly and the last 0.1 % moves a plane by far less
+    // than the noise the inlier rule tolerates (osd-learn: BR 3D 0.944 at
+    // 1e-4 vs 0.943, half the iterations; paper/method_notes.md). Parameters
+    // to ~1e-6 (1e-6 rad, microns).
+    solver.function_tolerance = 1e-3;
     solver.parameter_tolerance = 1e-6;
   }
 
   void BuildQuadricProblem() {
-    quadric = std::make_unique<ceres::Problem>(ProblemOptions());
-    const double inv_sn = 1.0 / options.normal_scale_rad;
-    for (const FitPoint& q : local) {
-      quadric->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<QuadricPointCost, 4, 6>(new QuadricPointCost{&q, inv_sn}),
-          loss.get(), c.data());
-    }
+    quadric = std::make_unique<ceres::Problem>();
+    quadric->AddResidualBlock(
+        new QuadricSampleCost(&local, 1.0 / options.normal_scale_rad, options.loss), nullptr,
+        c.data());
   }
 
   Eigen::Vector3d Centroid() const {

@@ -76,8 +76,9 @@ struct CeresRefinementOptions {
   // point it moved, or with a surfel refit after it in their sigma x sigma
   // patch (false: from the whole boundary, every round).
   bool restrict_later_rounds = true;
-  // Points per surfel fit (a deterministic stride sample of its points).
-  int max_fit_points = 48;
+  // Points per surfel fit (a deterministic stride sample of its points;
+  // 48 before session 4, 32 measured as good on osd-learn at 2/3 the cost).
+  int max_fit_points = 32;
   // A surfel is refit when at least this fraction of its points changed
   // since its last fit (0: after any change); otherwise its surface stays.
   float refit_min_changed_fraction = 0.01f;
