@@ -3,6 +3,8 @@
 list(APPEND SG_ALGORITHMS_SOURCES
   surfels/annealing_refiner.cc
   surfels/boundary_candidates.cc
+  surfels/ceres_reassignment.cc
+  surfels/ceres_refinement_fits.cc
   surfels/ceres_refiner.cc
   surfels/fragments.cc
   surfels/normal_split.cc

@@ -1,0 +1,154 @@
+#include "algorithms/surfels/ceres_refinement.h"
+
+#include <algorithm>
+
+// The reassignment of boundary points of CeresRefiner (ceres_refiner.h):
+// the boundary list, the seeds of a round, the least-cost candidate and the
+// breadth-first sweep.
+namespace sg::ceres_refinement {
+
+// The boundary at the start of a round, in raster order. Round 1 scans the
+// image; later rounds update the last list: a pixel can only enter or leave
+// the boundary if it or a 4-neighbour moved (or its surfel froze), so the
+// union of the last boundary, the moved pixels and their 4-neighbours,
+// filtered and sorted, is exactly what the scan would give.
+void Refinement::CollectBoundary(const std::vector<std::uint8_t>& live_label) {
+  const int w = labels_.width(), h = labels_.height();
+  const Label* lab = labels_.data().data();
+  auto is_boundary = [&](std::size_t i, int u, int v) {
+    const Label l = lab[i];
+    if (!live_label[l]) return false;
+    auto other = [&](Label m) { return m != kUnlabeled && m != l; };
+    return (u > 0 && other(lab[i - 1])) || (u + 1 < w && other(lab[i + 1])) ||
+           (v > 0 && other(lab[i - w])) || (v + 1 < h && other(lab[i + w]));
+  };
+  if (!have_boundary_) {
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        if (is_boundary(i, u, v)) boundary_.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    have_boundary_ = true;
+    return;
+  }
+  std::vector<std::uint32_t> pool;
+  auto add = [&](std::uint32_t i) {
+    if (!queued_[i]) queued_[i] = 1, pool.push_back(i);
+  };
+  for (const std::uint32_t i : boundary_) add(i);
+  for (const std::uint32_t i : moved_) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    add(i);
+    if (u > 0) add(i - 1);
+    if (u + 1 < w) add(i + 1);
+    if (v > 0) add(i - w);
+    if (v + 1 < h) add(i + w);
+  }
+  std::sort(pool.begin(), pool.end());
+  boundary_.clear();
+  for (const std::uint32_t i : pool) {
+    queued_[i] = 0;
+    if (is_boundary(i, static_cast<int>(i % w), static_cast<int>(i / w))) boundary_.push_back(i);
+  }
+}
+
+// The boundary points a round starts from: all of them in round 1; later,
+// those that the last round could have changed the decision of: within the
+// patch radius of a point it moved, or with a surfel refit after it in
+// their sigma x sigma patch (paper/method_notes.md, "Ceres refinement").
+void Refinement::Seed(std::vector<std::pair<std::uint32_t, int>>* queue) {
+  const int w = labels_.width(), h = labels_.height(), r = in_.options->sigma_px / 2;
+  if (!restrict_seeds_) {
+    for (const std::uint32_t i : boundary_) queue->emplace_back(i, 0);
+  } else {
+    for (const std::uint32_t i : moved_) {  // near_: within r of a move
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv)
+        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu)
+          near_[static_cast<std::size_t>(vv) * w + uu] = 1;
+    }
+    for (const std::uint32_t i : boundary_) {
+      bool seed = near_[i] != 0;
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r) && !seed; ++vv)
+        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r) && !seed; ++uu)
+          seed = refit_[labels_.at(uu, vv)] != 0;
+      if (seed) queue->emplace_back(i, 0);
+    }
+    for (const std::uint32_t i : moved_) {
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv)
+        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu)
+          near_[static_cast<std::size_t>(vv) * w + uu] = 0;
+    }
+  }
+  for (const auto& [i, depth] : *queue) queued_[i] = 1;
+}
+
+// The candidate of least E_k among those whose surface point i fits
+// (inlier_residual), or own. The same costs as PointCost(); the colour term
+// is only evaluated for candidates that fit.
+Label Refinement::BestCandidate(std::size_t i, Label own, const Label* cand, int n) const {
+  const Eigen::Vector3f& p = in_.frame->points[i];
+  const Eigen::Vector3f& np = in_.normals->normals[i];
+  const float inv_sd = InverseDistanceScale(opt_, p.z());
+  const float inlier2 = opt_.inlier_residual * opt_.inlier_residual;
+  Label best = own;
+  float best_cost = -1.0f;  // PointCost(i, own), once a candidate fits
+  for (int c = 1; c < n; ++c) {
+    const SurfelState& s = surfels_[cand[c]];
+    const float geo = ScaledSquaredResidual(s.model, p, np, inv_sd, opt_);
+    if (!(geo <= inlier2)) continue;
+    if (best_cost < 0.0f) best_cost = PointCost(i, own);
+    const float e = RobustRho(opt_.loss, geo) + opt_.colour_weight * ColourCost(i, s);
+    if (e < best_cost) best_cost = e, best = cand[c];
+  }
+  return best;
+}
+
+// One breadth-first sweep from the seeds (header). Returns moved points.
+std::size_t Refinement::Reassign(std::size_t* examined, std::size_t* boundary) {
+  const int w = labels_.width(), h = labels_.height();
+  // live[l]: label l is a surfel that may lose or gain points (not 0, not
+  // frozen); a byte table keeps the passes cheap.
+  std::vector<std::uint8_t> live_label(surfels_.size(), 0), frozen(surfels_.size(), 0);
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    frozen[k] = surfels_[k].frozen;
+    live_label[k] = !frozen[k];
+  }
+  CollectBoundary(live_label);
+  *boundary = boundary_.size();
+  std::vector<std::pair<std::uint32_t, int>> queue;
+  Seed(&queue);
+  moved_.clear();
+  *examined = 0;
+  Label cand[BoundaryCandidates::kMaxCandidates];
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const auto [i, depth] = queue[head];
+    queued_[i] = 0;
+    const Label own = labels_[i];
+    if (surfels_[own].frozen) continue;
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    const int n = search_.Find(labels_, u, v, own, frozen.data(), cand);
+    if (n == 1) continue;
+    ++*examined;
+    const Label best = BestCandidate(i, own, cand, n);
+    if (best == own) continue;
+    Move(i, best);
+    moved_.push_back(i);
+    if (depth + 1 >= opt_.max_shift_px) continue;
+    const int nu[4] = {u - 1, u + 1, u, u}, nv[4] = {v, v, v - 1, v + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nu[k] < 0 || nu[k] >= w || nv[k] < 0 || nv[k] >= h) continue;
+      const std::size_t j = labels_.Index(nu[k], nv[k]);
+      if (!live_label[labels_[j]] || queued_[j] || labels_[j] == best) continue;
+      queued_[j] = 1;
+      queue.emplace_back(static_cast<std::uint32_t>(j), depth + 1);
+    }
+  }
+  restrict_seeds_ = opt_.restrict_later_rounds;
+  return moved_.size();
+}
+
+}  // namespace sg::ceres_refinement

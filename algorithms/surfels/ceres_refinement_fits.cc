@@ -1,0 +1,166 @@
+#include "algorithms/surfels/ceres_refinement.h"
+
+#include <algorithm>
+#include <cstdio>
+
+// The surface fits of CeresRefiner (ceres_refiner.h): per-surfel running
+// sums, the stride samples and the (re)fits with their diagnostics.
+namespace sg::ceres_refinement {
+
+Refinement::Refinement(const RefinementInput& in, LabelImage* labels, RefinementSummary* summary)
+    : in_(in), opt_(in.options->refinement.ceres), labels_(*labels), summary_(*summary),
+      surfels_(static_cast<std::size_t>(labels->MaxLabel()) + 1),
+      queued_(labels->size(), 0), near_(labels->size(), 0), refit_(surfels_.size(), 0),
+      row_count_(surfels_.size() * labels->height(), 0), search_(*in.frame, *in.options) {
+  const PointFeatures& f = *in.features;
+  for (std::size_t i = 0; i < labels_.size(); ++i) {
+    const Label k = labels_[i];
+    if (k == kUnlabeled) continue;
+    SurfelState& s = surfels_[k];
+    ++s.count;
+    s.sum_lab += f.lab[i].cast<double>();
+    s.sum_beta += f.beta_rad[i];
+    ++row_count_[k * static_cast<std::size_t>(labels_.height()) + i / labels_.width()];
+  }
+  inv_lab_ = 1.0f / in.options->refinement.lab_scale;
+  inv_beta_ = 1.0f / in.options->refinement.beta_scale_rad;
+}
+
+void Refinement::UpdateMeans() {
+  for (SurfelState& s : surfels_) {
+    if (s.count == 0) continue;
+    s.mean_lab = (s.sum_lab / static_cast<double>(s.count)).cast<float>();
+    s.mean_beta = static_cast<float>(s.sum_beta / static_cast<double>(s.count));
+  }
+}
+
+void Refinement::Diagnose(int round, Label k, const std::string& what) {
+  if (summary_.diagnostics.size() + 1 >= kMaxDiagnostics) {
+    if (summary_.diagnostics.size() + 1 == kMaxDiagnostics) summary_.diagnostics.emplace_back();
+    char line[96];
+    std::snprintf(line, sizeof(line), "... and %zu more failed fits", ++suppressed_diagnostics_);
+    summary_.diagnostics.back() = line;
+    return;
+  }
+  char line[192];
+  std::snprintf(line, sizeof(line), "round %d: surfel %u (%zu points): %s", round,
+                static_cast<unsigned>(k), surfels_[k].count, what.c_str());
+  summary_.diagnostics.push_back(line);
+}
+
+// Stride samples of the dirty surfels in raster order: slot j of a surfel
+// with n points and m slots takes its floor((j + 1/2) n / m)-th point (points
+// repeat when the surfel shrank below m).
+void Refinement::GatherSamples() {
+  std::vector<std::size_t> seen(surfels_.size(), 0), slot(surfels_.size(), 0);
+  // need[k]: surfel k is sampled in this pass (label 0 never is); a byte
+  // table keeps the per-pixel test of the raster pass to one load.
+  std::vector<std::uint8_t> need(surfels_.size(), 0);
+  bool any = false;
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    const SurfelState& s = surfels_[k];
+    need[k] = s.dirty && !s.frozen && s.fitter;
+    any |= need[k] != 0;
+  }
+  if (!any) return;
+  // next[k]: raster position (within surfel k) of its next slot's point.
+  auto target = [&](std::size_t k) {
+    const SurfelState& s = surfels_[k];
+    const std::size_t m = s.sample.size();
+    return slot[k] < m ? (2 * slot[k] + 1) * s.count / (2 * m) : s.count;
+  };
+  std::vector<std::size_t> next(surfels_.size(), 0);
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    if (need[k]) next[k] = target(k);
+  }
+  std::vector<Label> sampled;
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    if (need[k]) sampled.push_back(static_cast<Label>(k));
+  }
+  const int w = labels_.width(), h = labels_.height();
+  const Label* labels = labels_.data().data();
+  for (int v = 0; v < h; ++v) {
+    // A row holding no slot's point only advances the counts (row_count_).
+    bool hit = false;
+    for (const Label k : sampled) hit |= seen[k] + row_count_[k * h + v] > next[k];
+    if (!hit) {
+      for (const Label k : sampled) seen[k] += row_count_[k * h + v];
+      continue;
+    }
+    for (std::size_t i = static_cast<std::size_t>(v) * w, end = i + w; i < end; ++i) {
+      const Label k = labels[i];
+      if (!need[k]) continue;
+      if (seen[k]++ != next[k]) continue;
+      SurfelState& s = surfels_[k];
+      do {
+        s.sample[slot[k]++] = static_cast<std::uint32_t>(i);
+        next[k] = target(k);
+      } while (next[k] == seen[k] - 1);
+    }
+  }
+}
+
+void Refinement::FitDirty(int round) {
+  std::fill(refit_.begin(), refit_.end(), 0);
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    SurfelState& s = surfels_[k];
+    if (s.frozen) continue;
+    // Refit after a change of at least refit_min_changed_fraction; a
+    // smaller change keeps the surface (and the mean cost) for now.
+    if (s.model.kind != SurfaceKind::kNone && s.changed > 0 &&
+        static_cast<double>(s.changed) >=
+            opt_.refit_min_changed_fraction * static_cast<double>(s.count)) {
+      s.dirty = true;
+    }
+    s.cost = s.mean_cost * static_cast<double>(s.count);
+    if (!s.dirty) continue;
+    if (s.count < static_cast<std::size_t>(opt_.min_fit_points)) {
+      if (s.count > 0) Diagnose(round, static_cast<Label>(k), "too few points to fit, frozen");
+      s.frozen = true;
+      s.cost = s.mean_cost = 0.0;
+      continue;
+    }
+    if (!s.fitter) {
+      const int m = static_cast<int>(std::min<std::size_t>(opt_.max_fit_points, s.count));
+      s.fitter = std::make_unique<SurfaceFitter>(opt_, m);
+      s.sample.assign(m, 0);
+    }
+  }
+  GatherSamples();
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    SurfelState& s = surfels_[k];
+    if (!s.dirty || s.frozen) continue;
+    std::vector<FitPoint>& points = s.fitter->points();
+    for (std::size_t j = 0; j < s.sample.size(); ++j) {
+      const std::size_t i = s.sample[j];
+      const Eigen::Vector3f& p = in_.frame->points[i];
+      points[j] = {p.cast<double>(), in_.normals->normals[i].cast<double>(),
+                   InverseDistanceScale(opt_, p.z())};
+    }
+    const bool first = s.model.kind == SurfaceKind::kNone;
+    const FitReport rep = s.fitter->Fit(&s.model);
+    char what[128];
+    if (rep.outcome == FitOutcome::kFailed) {
+      std::snprintf(what, sizeof(what), "%s fitting the %s, %s",
+                    FitOutcomeName(rep.outcome), first ? "plane" : "surface",
+                    first ? "frozen" : "previous surface kept");
+      Diagnose(round, static_cast<Label>(k), what);
+      if (first) s.frozen = true;
+    } else if (rep.outcome == FitOutcome::kNoConvergence) {
+      std::snprintf(what, sizeof(what), "no convergence after %d solver iterations (%s kept)",
+                    rep.solver_iterations, SurfaceKindName(rep.kind));
+      Diagnose(round, static_cast<Label>(k), what);
+    }
+    s.dirty = false;
+    s.changed = 0;
+    refit_[k] = 1;
+    double sum = 0.0;
+    if (!s.frozen) {
+      for (const std::uint32_t i : s.sample) sum += PointCost(i, static_cast<Label>(k));
+    }
+    s.mean_cost = sum / static_cast<double>(s.sample.size());
+    s.cost = s.mean_cost * static_cast<double>(s.count);
+  }
+}
+
+}  // namespace sg::ceres_refinement
