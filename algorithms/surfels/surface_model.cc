@@ -74,7 +74,9 @@ class PlaneSampleCost final : public ceres::CostFunction {
   }
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     const double* n = x[0];
-    const bool jac = jacobians != nullptr && jacobians[0] != nullptr && jacobians[1] != nullptr;
+    double* jn = jacobians != nullptr ? jacobians[0] : nullptr;  // 4m x 3
+    double* jd = jacobians != nullptr ? jacobians[1] : nullptr;  // 4m x 1
+    const bool jac = jn != nullptr || jd != nullptr;
     for (std::size_t i = 0; i < points_->size(); ++i) {
       const FitPoint& q = (*points_)[i];
       const Eigen::Vector3d& p = q.p;
@@ -87,8 +89,9 @@ class PlaneSampleCost final : public ceres::CostFunction {
       ApplyRobustScale<4>(loss_, r, jac ? j : nullptr);
       if (!jac) continue;
       for (int k = 0; k < 4; ++k) {
-        for (int c = 0; c < 3; ++c) jacobians[0][(4 * i + k) * 3 + c] = j[k * 4 + c];
-        jacobians[1][4 * i + k] = j[k * 4 + 3];
+        if (jn != nullptr)
+          for (int c = 0; c < 3; ++c) jn[(4 * i + k) * 3 + c] = j[k * 4 + c];
+        if (jd != nullptr) jd[4 * i + k] = j[k * 4 + 3];
       }
     }
     return true;

@@ -12,7 +12,9 @@
 // Residuals of a sample point (p_i, n_i) with depth noise s_d(z_i):
 //   r_d = distance / s_d(z_i),   r_n = (n(p_i) - n_i) / s_n  (|.| ~ angle),
 // under one rho (RobustLoss) per point: the fit minimises
-// sum_i rho(r_d^2 + |r_n|^2) (a point is an outlier as a whole).
+// sum_i rho(r_d^2 + |r_n|^2) (a point is an outlier as a whole). The loss is
+// applied inside one residual block per fit (each point's residuals scaled
+// by sqrt(rho(s) / s), so Ceres' cost is exactly this sum; surface_model.cc).
 // Ceres stays inside surface_model.cc.
 #pragma once
 
@@ -89,9 +91,9 @@ struct FitReport {
   int solver_iterations = 0;      // LM iterations, plane + quadric
 };
 
-// The fit of one surfel. Holds its Ceres problems (one residual block per
-// sample slot, built once) between calls: a refit rewrites the slots and
-// warm-starts from the last model.
+// The fit of one surfel. Holds its Ceres problems (one residual block over
+// all sample slots, built once) between calls: a refit rewrites the slots
+// and warm-starts from the last model.
 class SurfaceFitter {
  public:
   SurfaceFitter(const CeresRefinementOptions& options, int num_points);
