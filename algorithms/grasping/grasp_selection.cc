@@ -16,13 +16,19 @@ struct Ranked {
   float distance_m = 0.0f;
 };
 
+// Whether some pixel has a valid point (CountValid() > 0, stopping at the
+// first one instead of counting the frame).
+bool AnyValidPoint(const Frame& frame) {
+  return std::any_of(frame.points.begin(), frame.points.end(), Frame::IsValidPoint);
+}
+
 Status CheckInputs(const Frame& frame, const SegmentationResult& seg) {
   if (!frame.IsConsistent()) {
     return InvalidArgumentError(
         "grasp selection: frame '" + frame.id +
         "' is inconsistent (sizes differ from width x height)");
   }
-  if (frame.size() == 0 || frame.CountValid() == 0) {
+  if (frame.size() == 0 || !AnyValidPoint(frame)) {
     return FailedPreconditionError("grasp selection: frame '" + frame.id +
                                    "' has no valid pixel");
   }

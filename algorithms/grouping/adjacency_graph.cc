@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <vector>
 
 namespace sg {
 
@@ -113,6 +114,31 @@ void ScanWindow(const Frame& frame, const LabelImage& labels, int u, int v,
   }
 }
 
+// out[u] = 1 for the labelled pixels of a row that have a 4-neighbour of
+// another label (frame borders count as the same label): branch-free, so
+// the compiler vectorises it; most pixels are interior.
+void BoundaryRow(const Label* __restrict row, const Label* __restrict above,
+                 const Label* __restrict below, int w, std::uint8_t* __restrict out) {
+  if (w == 1) {
+    out[0] = row[0] != kUnlabeled && ((above != nullptr && above[0] != row[0]) ||
+                                      (below != nullptr && below[0] != row[0]));
+    return;
+  }
+  above = above != nullptr ? above : row;
+  below = below != nullptr ? below : row;
+  out[0] = row[0] != kUnlabeled &&
+           (row[1] != row[0] || above[0] != row[0] || below[0] != row[0]);
+  for (int u = 1; u + 1 < w; ++u) {
+    const Label l = row[u];
+    out[u] = static_cast<std::uint8_t>((l != kUnlabeled) &
+                                       ((row[u - 1] != l) | (row[u + 1] != l) |
+                                        (above[u] != l) | (below[u] != l)));
+  }
+  const Label l = row[w - 1];
+  out[w - 1] = l != kUnlabeled &&
+               (row[w - 2] != l || above[w - 1] != l || below[w - 1] != l);
+}
+
 }  // namespace
 
 // Only pixels on a label boundary (a 4-neighbour with another label, or 0)
@@ -132,14 +158,13 @@ Status BuildAdjacencyGraph(const Frame& frame, const LabelImage& labels,
   EdgeCollector edges(labels.size(), graph);
   const float max_sq = options.max_distance_m * options.max_distance_m;
   const int w = labels.width(), h = labels.height();
+  std::vector<std::uint8_t> starts(w);
   for (int v = 0; v < h; ++v) {
     const Label* row = labels.data().data() + labels.Index(0, v);
+    BoundaryRow(row, v > 0 ? row - w : nullptr, v + 1 < h ? row + w : nullptr, w,
+                starts.data());
     for (int u = 0; u < w; ++u) {
-      const Label l = row[u];
-      if (l == kUnlabeled) continue;
-      if ((u == 0 || row[u - 1] == l) && (u + 1 == w || row[u + 1] == l) &&
-          (v == 0 || row[u - w] == l) && (v + 1 == h || row[u + w] == l))
-        continue;  // interior pixel
+      if (!starts[u]) continue;
       if (!frame.IsValid(labels.Index(u, v))) continue;
       ScanWindow(frame, labels, u, v, options.window_radius_px, max_sq, &edges);
     }

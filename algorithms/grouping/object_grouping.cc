@@ -48,12 +48,18 @@ struct GroupingState {
   int convex = 0, flat = 0, concave = 0, coplanar = 0, attached = 0;
 };
 
+// Whether some pixel has a valid point (CountValid() > 0, stopping at the
+// first one instead of counting the frame).
+bool AnyValidPoint(const Frame& frame) {
+  return std::any_of(frame.points.begin(), frame.points.end(), Frame::IsValidPoint);
+}
+
 Status CheckInput(const Frame& frame, const SegmentationResult& r) {
   if (!frame.IsConsistent()) {
     return InvalidArgumentError("grouping: frame '" + frame.id +
                                 "' is inconsistent (sizes disagree)");
   }
-  if (frame.CountValid() == 0) {
+  if (!AnyValidPoint(frame)) {
     return FailedPreconditionError("grouping: frame '" + frame.id +
                                    "' has no valid point");
   }
@@ -157,24 +163,29 @@ void BuildHypotheses(const GroupingState& st, UnionFind* uf,
     if (st.index_of[l] >= 0) root_of[l] = uf->Find(st.index_of[l]);
   }
   std::vector<int> object_of_root(st.geometry.size(), -1);
+  // Runs of equal surfel labels along each row: one lookup per run.
+  const int w = surfels.width();
   for (int v = 0; v < surfels.height(); ++v) {
     const Label* row = surfels.data().data() + surfels.Index(0, v);
     Label* out = r->object_labels.data().data() + surfels.Index(0, v);
-    for (int u = 0; u < surfels.width(); ++u) {
-      if (row[u] == kUnlabeled) continue;
-      int& o = object_of_root[root_of[row[u]]];
+    for (int u = 0; u < w;) {
+      const Label l = row[u];
+      const int u0 = u;
+      while (u < w && row[u] == l) ++u;
+      if (l == kUnlabeled) continue;
+      int& o = object_of_root[root_of[l]];
       if (o < 0) {
         o = static_cast<int>(r->objects.size());
         ObjectHypothesis& h = r->objects.emplace_back();
         h.label = static_cast<Label>(r->objects.size());
-        h.min_u_px = h.max_u_px = u;
+        h.min_u_px = h.max_u_px = u0;
         h.min_v_px = h.max_v_px = v;
       }
       ObjectHypothesis& h = r->objects[o];
-      out[u] = h.label;
-      ++h.pixel_count;
-      h.min_u_px = std::min(h.min_u_px, u);
-      h.max_u_px = std::max(h.max_u_px, u);
+      std::fill(out + u0, out + u, h.label);
+      h.pixel_count += static_cast<std::size_t>(u - u0);
+      h.min_u_px = std::min(h.min_u_px, u0);
+      h.max_u_px = std::max(h.max_u_px, u - 1);
       h.max_v_px = v;  // rows are visited in increasing order
     }
   }

@@ -162,35 +162,45 @@ Status GatherSurfelGeometry(const Frame& frame, const LabelImage& labels,
     index[id] = static_cast<int>(k);
   }
   geometry->assign(surfels.size(), SurfelGeometry());
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    const Label l = labels[i];
-    if (l == kUnlabeled) continue;
+  // One pass over runs of equal labels: the pixel counts and each surfel's
+  // valid pixels in raster order.
+  std::vector<std::vector<std::uint32_t>> valid(surfels.size());
+  for (std::size_t k = 0; k < surfels.size(); ++k) valid[k].reserve(surfels[k].pixels.size());
+  const Label* lab = labels.data().data();
+  const std::size_t n = labels.size();
+  for (std::size_t i = 0; i < n;) {
+    const Label l = lab[i];
+    std::size_t end = i + 1;
+    while (end < n && lab[end] == l) ++end;
+    if (l == kUnlabeled) {
+      i = end;
+      continue;
+    }
     if (index[l] < 0) {
       return InvalidArgumentError("label " + std::to_string(l) +
                                   " of the surfel image of frame '" + frame.id +
                                   "' has no Surfel entry");
     }
-    SurfelGeometry& g = (*geometry)[index[l]];
-    ++g.pixel_count;
-    if (frame.IsValid(i)) ++g.valid_point_count;
+    const int k = index[l];
+    (*geometry)[k].pixel_count += end - i;
+    std::vector<std::uint32_t>& list = valid[k];
+    for (; i < end; ++i) {
+      if (frame.IsValid(i)) list.push_back(static_cast<std::uint32_t>(i));
+    }
   }
   // An even stride in raster order keeps every row of a large surfel
   // represented, so extreme points and histograms survive the cap.
-  std::vector<std::size_t> stride(surfels.size(), 1), seen(surfels.size(), 0);
   for (std::size_t k = 0; k < surfels.size(); ++k) {
     SurfelGeometry& g = (*geometry)[k];
     g.id = surfels[k].id;
+    g.valid_point_count = valid[k].size();
+    std::size_t stride = 1;
     if (max_points > 0 && g.valid_point_count > max_points) {
-      stride[k] = (g.valid_point_count + max_points - 1) / max_points;
+      stride = (g.valid_point_count + max_points - 1) / max_points;
     }
-    g.points_m.reserve(g.valid_point_count / stride[k] + 1);
-  }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    const Label l = labels[i];
-    if (l == kUnlabeled || !frame.IsValid(i)) continue;
-    const int k = index[l];
-    if (seen[k]++ % stride[k] == 0) {
-      (*geometry)[k].points_m.push_back(frame.points[i]);
+    g.points_m.reserve(g.valid_point_count / stride + 1);
+    for (std::size_t j = 0; j < valid[k].size(); j += stride) {
+      g.points_m.push_back(frame.points[valid[k][j]]);
     }
   }
   for (std::size_t k = 0; k < surfels.size(); ++k) {

@@ -44,24 +44,38 @@ Label BestLabel(const RefinementInput& in, const SurfelObjective& objective,
   return best;
 }
 
+// mask[u] = 1 for the points of row v that are boundary points
+// (IsBoundaryPixel): branch-free over the row's inner columns, so the
+// compiler vectorises it; the two end columns use IsBoundaryPixel itself.
+void BoundaryRow(const LabelImage& labels, int v, std::uint8_t* __restrict mask) {
+  const int w = labels.width(), h = labels.height();
+  const Label* __restrict row = labels.data().data() + static_cast<std::size_t>(v) * w;
+  // Off-frame rows count as unlabelled, which never makes a boundary.
+  const Label* __restrict above = v > 0 ? row - w : row;
+  const Label* __restrict below = v + 1 < h ? row + w : row;
+  for (int u = 1; u + 1 < w; ++u) {
+    const Label l = row[u];
+    const Label a = row[u - 1], b = row[u + 1], c = above[u], d = below[u];
+    mask[u] = static_cast<std::uint8_t>(
+        (l != kUnlabeled) & (((a != kUnlabeled) & (a != l)) | ((b != kUnlabeled) & (b != l)) |
+                             ((c != kUnlabeled) & (c != l)) | ((d != kUnlabeled) & (d != l))));
+  }
+  for (const int u : {0, w - 1}) {
+    const Label l = row[u];
+    mask[u] = l != kUnlabeled && IsBoundaryPixel(labels, u, v, l);
+  }
+}
+
 // The boundary points of `labels` in raster order (one pass over the frame).
 std::vector<std::uint32_t> FindBoundary(const LabelImage& labels) {
   std::vector<std::uint32_t> boundary;
   const int w = labels.width(), h = labels.height();
-  const Label* data = labels.data().data();
+  std::vector<std::uint8_t> mask(w);
   for (int v = 0; v < h; ++v) {
-    const Label* row = data + static_cast<std::size_t>(v) * w;
+    BoundaryRow(labels, v, mask.data());
+    const std::uint32_t row = static_cast<std::uint32_t>(v) * static_cast<std::uint32_t>(w);
     for (int u = 0; u < w; ++u) {
-      const Label l = row[u];
-      if (l == kUnlabeled) continue;
-      // Interior pixels with four equal neighbours are the common case.
-      if (u > 0 && u + 1 < w && v > 0 && v + 1 < h && row[u - 1] == l && row[u + 1] == l &&
-          row[u - w] == l && row[u + w] == l) {
-        continue;
-      }
-      if (IsBoundaryPixel(labels, u, v, l)) {
-        boundary.push_back(static_cast<std::uint32_t>(row - data + u));
-      }
+      if (mask[u]) boundary.push_back(row + static_cast<std::uint32_t>(u));
     }
   }
   return boundary;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "algorithms/surfels/run_sums.h"
+
 namespace sg {
 namespace {
 
@@ -47,6 +49,22 @@ std::vector<std::uint32_t> CountCorePixels(int w, int h,
   return core;
 }
 
+// The Lab (lanes 0-2) and beta (lane 3) sums of one run, each channel
+// added in pixel order as a scalar loop would (run_sums.h); `readable`: how
+// many entries lab holds from the run's first pixel on.
+__attribute__((target_clones("avx2", "default"))) void SumLabBeta(
+    const Eigen::Vector3f* __restrict lab, const float* __restrict beta, std::size_t len,
+    std::size_t readable, double out[4]) {
+  Double4 sum = {};
+  for (std::size_t j = 0; j < len; ++j) {
+    Double4 v;
+    LoadXyz(lab + j, j + 1 < readable, &v);
+    v[3] = beta[j];
+    sum += v;
+  }
+  for (int c = 0; c < 4; ++c) out[c] = sum[c];
+}
+
 struct Means {
   std::vector<Eigen::Vector3f> lab;
   std::vector<float> beta;
@@ -66,34 +84,69 @@ Means FinishMeans(const std::vector<Eigen::Vector3d>& sum_lab,
   return m;
 }
 
+// The 8-neighbourhood of pixel i = v * w + u: offsets in raster order
+// (dv, then du, as the scans below have always visited them), and whether
+// each neighbour is inside the frame (all are for interior pixels).
+struct Neighbourhood {
+  std::ptrdiff_t offset[8];
+  bool diagonal[8];
+  explicit Neighbourhood(int w) {
+    int k = 0;
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        if (du == 0 && dv == 0) continue;
+        offset[k] = static_cast<std::ptrdiff_t>(dv) * w + du;
+        diagonal[k++] = du != 0 && dv != 0;
+      }
+    }
+  }
+  // Bit k set when neighbour k of (u, v) is inside a w x h frame.
+  static unsigned InsideMask(int u, int v, int w, int h) {
+    if (u > 0 && v > 0 && u + 1 < w && v + 1 < h) return 0xffu;
+    unsigned mask = 0, bit = 1;
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        if (du == 0 && dv == 0) continue;
+        const int uu = u + du, vv = v + dv;
+        if (uu >= 0 && vv >= 0 && uu < w && vv < h) mask |= bit;
+        bit <<= 1;
+      }
+    }
+    return mask;
+  }
+};
+
 // The surfel of least zeta among the 3D-adjacent, already assigned
 // 8-neighbours of pending pixel i (0 if none).
 std::uint32_t BestNeighbour(const Frame& frame, const PointFeatures& f,
                             const SurfelOptions& options, const Means& means,
-                            const std::vector<std::uint32_t>& lab, std::size_t i) {
+                            const Neighbourhood& nb, const std::uint32_t* lab,
+                            std::size_t i) {
   const int w = frame.width, h = frame.height;
-  const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-  const float z = frame.points[i].z();
+  const unsigned inside =
+      Neighbourhood::InsideMask(static_cast<int>(i % w), static_cast<int>(i / w), w, h);
   const float inv_lab = 1.0f / options.refinement.lab_scale;
   const float inv_beta = 1.0f / options.refinement.beta_scale_rad;
-  // The adjacency threshold for an edge and a diagonal neighbour.
-  const float t_edge = AdjacencyThresholdM(frame, options, z, 1.0f);
-  const float t_diag = AdjacencyThresholdM(frame, options, z, std::numbers::sqrt2_v<float>);
+  // The adjacency thresholds for an edge and a diagonal neighbour, computed
+  // when the first candidate needs them.
+  float t_edge = -1.0f, t_diag = -1.0f;
   float best_zeta = std::numeric_limits<float>::infinity();
   std::uint32_t best = 0;
-  for (int dv = -1; dv <= 1; ++dv) {
-    for (int du = -1; du <= 1; ++du) {
-      const int uu = u + du, vv = v + dv;
-      if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-      const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
-      const std::uint32_t l = lab[j];
-      if (l == 0 || l == kPending || l == best) continue;
-      const float t = (du != 0 && dv != 0) ? t_diag : t_edge;
-      if ((frame.points[i] - frame.points[j]).squaredNorm() > t * t) continue;
-      const float zeta = ZetaSquared(f.lab[i], f.beta_rad[i], means.lab[l],
-                                     means.beta[l], inv_lab, inv_beta);
-      if (zeta < best_zeta || (zeta == best_zeta && l < best)) best_zeta = zeta, best = l;
+  for (int k = 0; k < 8; ++k) {
+    if (!(inside & (1u << k))) continue;
+    const std::size_t j = i + nb.offset[k];
+    const std::uint32_t l = lab[j];
+    if (l == 0 || l == kPending || l == best) continue;
+    if (t_edge < 0.0f) {
+      const float z = frame.points[i].z();
+      t_edge = AdjacencyThresholdM(frame, options, z, 1.0f);
+      t_diag = AdjacencyThresholdM(frame, options, z, std::numbers::sqrt2_v<float>);
     }
+    const float t = nb.diagonal[k] ? t_diag : t_edge;
+    if ((frame.points[i] - frame.points[j]).squaredNorm() > t * t) continue;
+    const float zeta = ZetaSquared(f.lab[i], f.beta_rad[i], means.lab[l],
+                                   means.beta[l], inv_lab, inv_beta);
+    if (zeta < best_zeta || (zeta == best_zeta && l < best)) best_zeta = zeta, best = l;
   }
   return best;
 }
@@ -104,44 +157,45 @@ std::uint32_t BestNeighbour(const Frame& frame, const PointFeatures& f,
 // when a neighbour has just been assigned.
 void GrowIntoFragments(const Frame& frame, const PointFeatures& f,
                        const SurfelOptions& options, const Means& means,
-                       std::vector<std::uint32_t>* lab) {
+                       std::vector<std::uint32_t>* labels) {
   const int w = frame.width, h = frame.height;
-  std::vector<std::uint8_t> queued(lab->size(), 0);
-  std::vector<std::size_t> frontier, next;
-  auto enqueue_pending_neighbours = [&](std::size_t i, std::vector<std::size_t>* out) {
-    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-    for (int dv = -1; dv <= 1; ++dv) {
-      for (int du = -1; du <= 1; ++du) {
-        const int uu = u + du, vv = v + dv;
-        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-        const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
-        if ((*lab)[j] == kPending && !queued[j]) queued[j] = 1, out->push_back(j);
+  const Neighbourhood nb(w);
+  std::uint32_t* lab = labels->data();
+  std::vector<std::uint8_t> queued(labels->size(), 0);
+  std::vector<std::uint32_t> frontier, next;
+  auto enqueue_pending_neighbours = [&](std::size_t i, std::vector<std::uint32_t>* out) {
+    const unsigned inside =
+        Neighbourhood::InsideMask(static_cast<int>(i % w), static_cast<int>(i / w), w, h);
+    for (int k = 0; k < 8; ++k) {
+      if (!(inside & (1u << k))) continue;
+      const std::size_t j = i + nb.offset[k];
+      if (lab[j] == kPending && !queued[j]) {
+        queued[j] = 1, out->push_back(static_cast<std::uint32_t>(j));
       }
     }
   };
-  for (std::size_t i = 0; i < lab->size(); ++i) {
-    if ((*lab)[i] != kPending) continue;
-    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+  const std::size_t n = labels->size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (lab[i] != kPending) continue;
+    const unsigned inside =
+        Neighbourhood::InsideMask(static_cast<int>(i % w), static_cast<int>(i / w), w, h);
     bool seeded = false;
-    for (int dv = -1; dv <= 1 && !seeded; ++dv) {
-      for (int du = -1; du <= 1 && !seeded; ++du) {
-        const int uu = u + du, vv = v + dv;
-        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-        const std::uint32_t l = (*lab)[static_cast<std::size_t>(vv) * w + uu];
-        seeded = l != 0 && l != kPending;
-      }
+    for (int k = 0; k < 8 && !seeded; ++k) {
+      if (!(inside & (1u << k))) continue;
+      const std::uint32_t l = lab[i + nb.offset[k]];
+      seeded = l != 0 && l != kPending;
     }
-    if (seeded) queued[i] = 1, frontier.push_back(i);
+    if (seeded) queued[i] = 1, frontier.push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<std::pair<std::size_t, std::uint32_t>> assigned;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> assigned;
   while (!frontier.empty()) {
     assigned.clear();
-    for (const std::size_t i : frontier) {
-      const std::uint32_t best = BestNeighbour(frame, f, options, means, *lab, i);
+    for (const std::uint32_t i : frontier) {
+      const std::uint32_t best = BestNeighbour(frame, f, options, means, nb, lab, i);
       if (best != 0) assigned.emplace_back(i, best);
       queued[i] = 0;  // may be reached again through a later neighbour
     }
-    for (const auto& [i, l] : assigned) (*lab)[i] = l;
+    for (const auto& [i, l] : assigned) lab[i] = l;
     next.clear();
     for (const auto& [i, l] : assigned) enqueue_pending_neighbours(i, &next);
     frontier.swap(next);
@@ -188,16 +242,13 @@ Status AbsorbFragments(const Frame& frame, const PointFeatures& features,
       count.push_back(0.0);
     }
     const std::uint32_t l = remap[s];
-    Eigen::Vector3d run_lab = Eigen::Vector3d::Zero();
-    double run_beta = 0.0;
     count[l] += static_cast<double>(end - i);
-    for (; i < end; ++i) {
-      lab[i] = l;
-      run_lab += features.lab[i].cast<double>();
-      run_beta += features.beta_rad[i];
-    }
-    sum_lab[l] += run_lab;
-    sum_beta[l] += run_beta;
+    std::fill(lab.begin() + i, lab.begin() + end, l);
+    double run[4];
+    SumLabBeta(features.lab.data() + i, features.beta_rad.data() + i, end - i, n - i, run);
+    sum_lab[l] += Eigen::Vector3d(run[0], run[1], run[2]);
+    sum_beta[l] += run[3];
+    i = end;
   }
   if (k == 0) {
     return FailedPreconditionError(

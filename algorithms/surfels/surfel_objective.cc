@@ -6,6 +6,7 @@
 
 #include "algorithms/core/check.h"
 #include "algorithms/surfels/fast_angles.h"
+#include "algorithms/surfels/run_sums.h"
 
 namespace sg {
 namespace {
@@ -64,7 +65,7 @@ inline std::array<std::uint8_t, 3> BinsOf(const Eigen::Vector3f& p, const Eigen:
 // The same arithmetic as BinsOf.
 constexpr int kRunChunk = 256;
 
-void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
+__attribute__((target_clones("avx2", "default"))) void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
              const Eigen::Vector3f& c, const Eigen::Vector3f& nk, int num_bins,
              std::int32_t* __restrict out) {
   alignas(16) float vx[kRunChunk], vy[kRunChunk], vz[kRunChunk];
@@ -93,6 +94,32 @@ void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
     out[kRunChunk + j] = std::min(std::max(bs, 0), top);
     out[2 * kRunChunk + j] = std::min(std::max(ba, 0), top);
   }
+}
+
+// The sums of one run of a surfel's pixels (x, y, z per vector; the fourth
+// lane is 0), each channel added in pixel order (run_sums.h). `readable`:
+// how many points each array holds from the run's first pixel on.
+struct RunSum {
+  Double4 p = {}, n = {}, lab = {};
+  double beta = 0.0;
+};
+
+__attribute__((target_clones("avx2", "default"))) void SumRun(
+    const Eigen::Vector3f* __restrict p, const Eigen::Vector3f* __restrict nrm,
+    const Eigen::Vector3f* __restrict lab, const float* __restrict beta, std::size_t len,
+    std::size_t readable, RunSum* out) {
+  Double4 sp = {}, sn = {}, sl = {};
+  double sb = 0.0;
+  for (std::size_t j = 0; j < len; ++j) {
+    const bool next = j + 1 < readable;
+    Double4 vp, vn, vl;
+    LoadXyz(p + j, next, &vp);
+    LoadXyz(nrm + j, next, &vn);
+    LoadXyz(lab + j, next, &vl);
+    sp += vp, sn += vn, sl += vl;
+    sb += beta[j];
+  }
+  out->p = sp, out->n = sn, out->lab = sl, out->beta = sb;
 }
 
 }  // namespace
@@ -129,59 +156,64 @@ SurfelObjective::SurfelObjective(const Frame& frame, const NormalImage& normals,
   // adding the points one by one would give them). Sums are taken per run
   // of equal labels in registers, and sum_j H_j^2 from the finished bins.
   const std::size_t n = labels_.size();
+  const Label* lab = labels_.data().data();
   for (std::size_t i = 0; i < n;) {
-    const Label k = labels_[i];
+    const Label k = lab[i];
     if (k == kUnlabeled) {
       ++i;
       continue;
     }
-    Eigen::Vector3d sp = Eigen::Vector3d::Zero(), sn = sp, sl = sp;
-    double sb = 0.0;
-    std::size_t j = i;
-    for (; j < n && labels_[j] == k; ++j) {
-      SG_CHECK(features.valid[j]) << "labelled pixel " << j << " has no normal";
-      sp += frame.points[j].cast<double>();
-      sn += normals.normals[j].cast<double>();
-      sl += features.lab[j].cast<double>();
-      sb += features.beta_rad[j];
+    std::size_t j = i + 1;
+    while (j < n && lab[j] == k) ++j;
+    for (std::size_t q = i; q < j; ++q) {
+      SG_CHECK(features.valid[q]) << "labelled pixel " << q << " has no normal";
     }
+    RunSum s;
+    SumRun(&frame.points[i], &normals.normals[i], &features.lab[i], &features.beta_rad[i],
+           j - i, n - i, &s);
     count_[k] += j - i;
-    sum_p_[k] += sp, sum_n_[k] += sn, sum_lab_[k] += sl, sum_beta_[k] += sb;
+    sum_p_[k] += Eigen::Vector3d(s.p[0], s.p[1], s.p[2]);
+    sum_n_[k] += Eigen::Vector3d(s.n[0], s.n[1], s.n[2]);
+    sum_lab_[k] += Eigen::Vector3d(s.lab[0], s.lab[1], s.lab[2]);
+    sum_beta_[k] += s.beta;
     i = j;
   }
   for (std::size_t k = 1; k < k1; ++k) {
     if (count_[k] == 0) continue;
-    members_[k].reserve(count_[k]);
+    members_[k].resize(count_[k]);
     reference_[k] = {LiveCentroid(static_cast<Label>(k)),
                      LiveMeanNormal(static_cast<Label>(k))};
   }
   const int nb = num_bins_;
   const int w = labels_.width();
-  std::vector<std::int32_t> b(3 * kRunChunk);
+  std::vector<std::uint32_t> filled(k1, 0);  // members written so far
+  alignas(32) std::int32_t b[3 * kRunChunk];
   for (std::size_t i = 0; i < n;) {
     // A run of equal labels within one row (at most kRunChunk points): one
     // reference, one kernel call.
-    const Label k = labels_[i];
+    const Label k = lab[i];
     const std::size_t row_end = (i / w + 1) * static_cast<std::size_t>(w);
     const std::size_t limit = std::min(row_end, i + kRunChunk);
     std::size_t end = i + 1;
-    while (end < limit && labels_[end] == k) ++end;
+    while (end < limit && lab[end] == k) ++end;
     if (k != kUnlabeled) {
       const int len = static_cast<int>(end - i);
       RunBins(&frame.points[i], &normals.normals[i], len, reference_[k].centroid,
-              reference_[k].normal, nb, b.data());
+              reference_[k].normal, nb, b);
       std::uint32_t* bins = hist_[k].bins.data();
-      std::vector<std::uint32_t>& members = members_[k];
+      std::uint32_t* members = members_[k].data();
+      std::uint32_t slot = filled[k];
       for (int j = 0; j < len; ++j) {
         const std::size_t pix = i + j;
         const std::array<std::uint8_t, 3> pb = {static_cast<std::uint8_t>(b[j]),
                                                 static_cast<std::uint8_t>(b[kRunChunk + j]),
                                                 static_cast<std::uint8_t>(b[2 * kRunChunk + j])};
-        slot_[pix] = static_cast<std::uint32_t>(members.size());
-        members.push_back(static_cast<std::uint32_t>(pix));
+        slot_[pix] = slot;
+        members[slot++] = static_cast<std::uint32_t>(pix);
         point_bins_[pix] = pb;
         ++bins[pb[0]], ++bins[nb + pb[1]], ++bins[2 * nb + pb[2]];
       }
+      filled[k] = slot;
     }
     i = end;
   }

@@ -49,7 +49,14 @@ Status CheckRefinementInput(const RefinementInput& in, const LabelImage& labels)
     return InvalidArgumentError("refinement: labels, normals or features do not "
                                 "match frame '" + in.frame->id + "'");
   }
+  // A branch-free scan first (vectorised); the loop below names the pixel.
+  const Label* lab = labels.data().data();
+  const std::uint8_t* valid = in.features->valid.data();
+  unsigned bad = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {
+    bad |= static_cast<unsigned>(lab[i] != kUnlabeled) & static_cast<unsigned>(valid[i] == 0);
+  }
+  for (std::size_t i = 0; bad != 0 && i < labels.size(); ++i) {
     if (labels[i] != kUnlabeled && !in.features->valid[i]) {
       return InvalidArgumentError("refinement: pixel " + std::to_string(i) +
                                   " is labelled but has no valid normal");
