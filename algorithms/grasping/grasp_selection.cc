@@ -19,7 +19,8 @@ struct Ranked {
 // Whether some pixel has a valid point (CountValid() > 0, stopping at the
 // first one instead of counting the frame).
 bool AnyValidPoint(const Frame& frame) {
-  return std::any_of(frame.points.begin(), frame.points.end(), Frame::IsValidPoint);
+  return std::any_of(frame.points.begin(), frame.points.end(),
+                     Frame::IsValidPoint);
 }
 
 Status CheckInputs(const Frame& frame, const SegmentationResult& seg) {

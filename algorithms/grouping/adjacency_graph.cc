@@ -118,10 +118,12 @@ void ScanWindow(const Frame& frame, const LabelImage& labels, int u, int v,
 // another label (frame borders count as the same label): branch-free, so
 // the compiler vectorises it; most pixels are interior.
 void BoundaryRow(const Label* __restrict row, const Label* __restrict above,
-                 const Label* __restrict below, int w, std::uint8_t* __restrict out) {
+                 const Label* __restrict below, int w,
+                 std::uint8_t* __restrict out) {
   if (w == 1) {
-    out[0] = row[0] != kUnlabeled && ((above != nullptr && above[0] != row[0]) ||
-                                      (below != nullptr && below[0] != row[0]));
+    out[0] =
+        row[0] != kUnlabeled && ((above != nullptr && above[0] != row[0]) ||
+                                 (below != nullptr && below[0] != row[0]));
     return;
   }
   above = above != nullptr ? above : row;
@@ -161,8 +163,8 @@ Status BuildAdjacencyGraph(const Frame& frame, const LabelImage& labels,
   std::vector<std::uint8_t> starts(w);
   for (int v = 0; v < h; ++v) {
     const Label* row = labels.data().data() + labels.Index(0, v);
-    BoundaryRow(row, v > 0 ? row - w : nullptr, v + 1 < h ? row + w : nullptr, w,
-                starts.data());
+    BoundaryRow(row, v > 0 ? row - w : nullptr, v + 1 < h ? row + w : nullptr,
+                w, starts.data());
     for (int u = 0; u < w; ++u) {
       if (!starts[u]) continue;
       if (!frame.IsValid(labels.Index(u, v))) continue;

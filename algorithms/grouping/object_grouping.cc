@@ -51,7 +51,8 @@ struct GroupingState {
 // Whether some pixel has a valid point (CountValid() > 0, stopping at the
 // first one instead of counting the frame).
 bool AnyValidPoint(const Frame& frame) {
-  return std::any_of(frame.points.begin(), frame.points.end(), Frame::IsValidPoint);
+  return std::any_of(frame.points.begin(), frame.points.end(),
+                     Frame::IsValidPoint);
 }
 
 Status CheckInput(const Frame& frame, const SegmentationResult& r) {

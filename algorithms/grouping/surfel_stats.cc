@@ -165,7 +165,8 @@ Status GatherSurfelGeometry(const Frame& frame, const LabelImage& labels,
   // One pass over runs of equal labels: the pixel counts and each surfel's
   // valid pixels in raster order.
   std::vector<std::vector<std::uint32_t>> valid(surfels.size());
-  for (std::size_t k = 0; k < surfels.size(); ++k) valid[k].reserve(surfels[k].pixels.size());
+  for (std::size_t k = 0; k < surfels.size(); ++k)
+    valid[k].reserve(surfels[k].pixels.size());
   const Label* lab = labels.data().data();
   const std::size_t n = labels.size();
   for (std::size_t i = 0; i < n;) {

@@ -5,9 +5,8 @@
 // so the sums have the same bits in every target_clones clone.
 #pragma once
 
-#include <cstring>
-
 #include <Eigen/Core>
+#include <cstring>
 
 namespace sg {
 
@@ -20,7 +19,8 @@ typedef int Int4 __attribute__((vector_size(16)));
 // the same array) the point is loaded as one 16-byte block. (An out
 // parameter: returning a 32-byte vector by value changes the ABI between
 // the AVX and the default clones, which GCC warns about.)
-inline void LoadXyz(const Eigen::Vector3f* p, bool p_plus_one_readable, Double4* out) {
+inline void LoadXyz(const Eigen::Vector3f* p, bool p_plus_one_readable,
+                    Double4* out) {
   Float4 f;
   if (p_plus_one_readable) {
     std::memcpy(&f, p, sizeof(f));
