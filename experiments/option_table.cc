@@ -183,6 +183,11 @@ void AddGroupingFields(std::vector<OptionField>* t) {
                    SG_METHOD_OPT(grouping.convexity.min_section_plane_width_m), 0.0f, 1.0f));
   t->push_back(Bool("grouping.convexity.require_all_lines",
                     SG_METHOD_OPT(grouping.convexity.require_all_lines)));
+  t->push_back(Bool("grouping.convexity.crease_sections",
+                    SG_METHOD_OPT(grouping.convexity.crease_sections)));
+  t->push_back(Num("grouping.convexity.min_crease_angle_rad",
+                   SG_METHOD_OPT(grouping.convexity.min_crease_angle_rad),
+                   0.0f, 1.5707964f));
   t->push_back(Num("grouping.coplanarity.max_normal_angle_rad",
                    SG_METHOD_OPT(grouping.coplanarity.max_normal_angle_rad),
                    0.0f, kPi));

@@ -29,6 +29,10 @@ bool ConvexityOptions::IsValid(std::string* why) const {
     *why = "convexity.min_section_plane_width_m must be a finite distance >= 0";
     return false;
   }
+  if (!(min_crease_angle_rad >= 0.0f && min_crease_angle_rad <= 1.5707964f)) {
+    *why = "convexity.min_crease_angle_rad must be in [0, pi/2]";
+    return false;
+  }
   if (!(min_section_length_m >= 0.0f) || !std::isfinite(min_section_length_m)) {
     *why = "convexity.min_section_length_m must be a finite distance >= 0";
     return false;
@@ -52,11 +56,21 @@ const char* ShapeRelationName(ShapeRelation relation) {
 
 namespace {
 
-// Main direction of the shared boundary: the principal axis of its points;
-// without enough of them, the line where the two planes meet.
+// Main direction of the shared boundary: the line where the two planes meet
+// when they fold (crease_sections), else the principal axis of its points;
+// without enough of them, the crease again.
 Eigen::Vector3f BoundaryDirection(const SurfelGeometry& k,
                                   const SurfelGeometry& j,
-                                  std::span<const Eigen::Vector3f> contacts) {
+                                  std::span<const Eigen::Vector3f> contacts,
+                                  const ConvexityOptions& options) {
+  const Eigen::Vector3f crease = k.normal.cross(j.normal);
+  // |n_k x n_j| is the sine of the angle between the planes (a fold of a
+  // or 180 - a: the same planes).
+  if (options.crease_sections &&
+      crease.norm() >= std::sin(std::min(options.min_crease_angle_rad,
+                                         1.5707963f))) {
+    return crease.normalized();
+  }
   if (contacts.size() >= 2) {
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
     for (const Eigen::Vector3f& p : contacts) mean += p;
@@ -68,7 +82,6 @@ Eigen::Vector3f BoundaryDirection(const SurfelGeometry& k,
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
     if (eig.eigenvalues()(2) > 0.0f) return eig.eigenvectors().col(2);
   }
-  const Eigen::Vector3f crease = k.normal.cross(j.normal);
   if (crease.norm() > 1e-3f) return crease.normalized();
   const Eigen::Vector3f across =
       (k.normal + j.normal).cross(j.centroid_m - k.centroid_m);
@@ -95,7 +108,7 @@ Sections MakeSections(const SurfelGeometry& k, const SurfelGeometry& j,
                       std::span<const Eigen::Vector3f> contacts,
                       const ConvexityOptions& options) {
   Sections s;
-  s.dir = BoundaryDirection(k, j, contacts);
+  s.dir = BoundaryDirection(k, j, contacts, options);
   if (contacts.size() < 2) return s;
   float lo = std::numeric_limits<float>::max(), hi = -lo;
   for (const Eigen::Vector3f& p : contacts) {

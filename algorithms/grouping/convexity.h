@@ -59,6 +59,19 @@ struct ConvexityOptions {
   // of one surfel) is undetermined, i.e. cut. false: any line suffices (one
   // line joining the overall farthest points on short boundaries).
   bool require_all_lines = true;
+  // Direction along which the shared boundary is cut into the num_lines
+  // sections. Two surfels that meet along an edge share it on both their
+  // planes, so when the planes are at least min_crease_angle_rad apart the
+  // sections run along the planes' intersection line (the crease) and the
+  // contacts' extent along it is the boundary's length. Below that angle
+  // (co-planar pieces, a gentle bend), and with crease_sections = false
+  // (session 3), the principal axis of the contact points is used: when two
+  // faces touch only at a corner (learn22: a side of the upper box and the
+  // front of the box below, 37 contact pixels spread along the lower box's
+  // top edge), that axis runs across both planes and the sections become
+  // slabs at the contact that miss the surfels' far parts.
+  bool crease_sections = true;
+  float min_crease_angle_rad = 0.34906584f;  // 20 deg
 
   bool IsValid(std::string* why) const;
 };

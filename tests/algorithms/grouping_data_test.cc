@@ -10,7 +10,9 @@
 // (or of their category, or "all") prints, for each such frame, every adjacency
 // edge and co-planar merge that joins surfels of different ground-truth objects
 // (false merges) or cuts surfels of one object (false cuts), with the
-// convexity lines' result.
+// convexity lines' result. SG_GROUPING_SURFELS=normal_split[:valley] segments with
+// the normal-mode split (surfels.normal_split.enabled; the Table 2 variant)
+// instead of the default surfels; the floors then do not apply.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,6 +50,20 @@ struct Segmented {
   SegmentationResult seg;  // surfels only
 };
 
+bool NormalSplitSurfels() {
+  const char* v = std::getenv("SG_GROUPING_SURFELS");
+  return v != nullptr && std::string(v).starts_with("normal_split");
+}
+
+// "normal_split:F" also sets normal_split.max_valley_fraction = F.
+float NormalSplitValley(float fallback) {
+  const char* v = std::getenv("SG_GROUPING_SURFELS");
+  const std::string s = v == nullptr ? "" : v;
+  const std::size_t colon = s.find(':');
+  return colon == std::string::npos ? fallback
+                                    : std::stof(s.substr(colon + 1));
+}
+
 const std::vector<Segmented>& OsdSurfels(const std::string& dir) {
   static std::vector<Segmented>* samples = [&dir] {
     auto* out = new std::vector<Segmented>();
@@ -56,7 +72,11 @@ const std::vector<Segmented>& OsdSurfels(const std::string& dir) {
     for (std::size_t i = 0; i < reader->size(); ++i) {
       Segmented s;
       if (!reader->Read(i, &s.frame).ok()) continue;
-      SurfelSegmenter segmenter;
+      SurfelOptions options;
+      options.normal_split.enabled = NormalSplitSurfels();
+      options.normal_split.max_valley_fraction =
+          NormalSplitValley(options.normal_split.max_valley_fraction);
+      SurfelSegmenter segmenter(options);
       if (!segmenter.Segment(s.frame, &s.seg).ok()) continue;
       out->push_back(std::move(s));
     }
@@ -277,6 +297,9 @@ std::vector<Variant> Variants() {
   o = GroupingOptions();
   o.use_coplanarity = false;
   v.push_back({"no co-planarity pass", o});
+  o = GroupingOptions();
+  o.convexity.crease_sections = false;
+  v.push_back({"sections along the contacts' axis (session 3)", o});
   return v;
 }
 
@@ -292,6 +315,7 @@ TEST(GroupingDataTest, OsdLearnVariants) {
     Print(v.name, r);
     if (std::string(v.name) == "default") defaults = r;
   }
+  if (NormalSplitSurfels()) GTEST_SKIP() << "floors are for the default surfels";
   EXPECT_GE(defaults.object.mean_precision, kFloorObjectPrecision);
   EXPECT_GE(defaults.object.mean_recall, kFloorObjectRecall);
   EXPECT_GE(defaults.part.mean_recall, kFloorPartRecall);

@@ -175,6 +175,44 @@ TEST(ConvexityTest, CylinderSideAndPartlyHiddenLidAreConvex) {
   EXPECT_EQ(p.Test(side, lid, global).relation, ShapeRelation::kConcave);
 }
 
+TEST(ConvexityTest, FacesOfStackedBoxesTouchingAtACornerAreNotConvex) {
+  // An upper box turned on a lower box and overhanging its front edge (as
+  // in OSD learn22): the upper box's side faces cross the lower box's front
+  // face only where they pass its top edge, so the two vertical faces touch
+  // near a corner, and the contacts spread along the lower box's top edge,
+  // across the crease of the two planes. Sections along the crease (the
+  // planes' intersection) find no 5 lines there, so the pair is cut; along
+  // the contacts' own axis (crease_sections = false) the sections are thin
+  // slabs at the contact and the pair merged as convex.
+  int table;
+  testing::SceneBuilder b = Table(&table);
+  const int lower = b.AddBox({0.0f, 0.05f, 0.05f}, {0.20f, 0.16f, 0.10f}, 0.0f);
+  const int upper = b.AddBox({0.02f, 0.02f, 0.14f}, {0.16f, 0.12f, 0.08f}, 0.6f);
+  const Prepared p = Prepare(b, 0.0015f);
+  const Label front = p.scene.SurfelsOf(lower, 2).front();
+  ConvexityOptions old;
+  old.crease_sections = false;
+  int corners = 0, old_merged = 0;
+  for (int face : {0, 1, 2, 3}) {
+    for (Label side : p.scene.SurfelsOf(upper, face)) {
+      if (p.graph.Find(side, front) < 0) continue;
+      ++corners;
+      const ShapeRelation now = p.Test(side, front).relation;
+      EXPECT_TRUE(now == ShapeRelation::kConcave ||
+                  now == ShapeRelation::kUndetermined)
+          << "face " << face << ": " << ShapeRelationName(now);
+      const ShapeRelation then = p.Test(side, front, old).relation;
+      old_merged +=
+          then == ShapeRelation::kConvex || then == ShapeRelation::kFlat;
+    }
+  }
+  EXPECT_GE(corners, 1);
+  EXPECT_GE(old_merged, 1) << "the scene no longer shows the corner contact";
+  // Faces of one box still meet along their crease: convex.
+  const Label top = p.scene.SurfelsOf(lower, 5).front();
+  EXPECT_EQ(p.Test(top, front).relation, ShapeRelation::kConvex);
+}
+
 TEST(ConvexityTest, WithoutPlaneIsUndetermined) {
   SurfelGeometry a, b;
   a.points_m = {{0, 0, 1}};
@@ -196,6 +234,9 @@ TEST(ConvexityTest, OptionValidation) {
   EXPECT_FALSE(o.IsValid(&why));
   o = ConvexityOptions();
   o.num_lines = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = ConvexityOptions();
+  o.min_crease_angle_rad = -0.1f;
   EXPECT_FALSE(o.IsValid(&why));
 }
 
