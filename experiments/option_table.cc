@@ -206,6 +206,11 @@ void AddGroupingFields(std::vector<OptionField>* t) {
   t->push_back(Num("grouping.coplanarity.max_centroid_distance_m",
                    SG_METHOD_OPT(grouping.coplanarity.max_centroid_distance_m),
                    0.0f, 10.0f));
+  t->push_back(Bool("grouping.coplanarity.occluded_parts",
+                    SG_METHOD_OPT(grouping.coplanarity.occluded_parts)));
+  t->push_back(Num("grouping.coplanarity.occluder_margin_m",
+                   SG_METHOD_OPT(grouping.coplanarity.occluder_margin_m), 0.0f,
+                   1.0f));
   t->push_back(Num("grouping.support.max_plane_rms_m",
                    SG_METHOD_OPT(grouping.support.max_plane_rms_m), 0.0f,
                    1.0f));

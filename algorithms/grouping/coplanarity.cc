@@ -27,6 +27,10 @@ bool CoplanarityOptions::IsValid(std::string* why) const {
     *why = "coplanarity.max_rms_increase_m must be a finite distance >= 0";
     return false;
   }
+  if (!(occluder_margin_m >= 0.0f) || !std::isfinite(occluder_margin_m)) {
+    *why = "coplanarity.occluder_margin_m must be a finite distance >= 0";
+    return false;
+  }
   if (!(max_centroid_distance_m >= 0.0f) ||
       !std::isfinite(max_centroid_distance_m)) {
     *why = "coplanarity.max_centroid_distance_m must be a finite distance >= 0";

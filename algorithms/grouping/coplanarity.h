@@ -44,6 +44,15 @@ struct CoplanarityOptions {
   // Largest distance of either surfel's centroid from the other's own
   // plane, metres (criterion 4); 0 = off.
   float max_centroid_distance_m = 0.01f;
+  // Not in the paper (off = the paper): the paper tests only surfels that
+  // have no convex relation with any surfel. With occluded_parts, a pair in
+  // which either surfel has one (a box's top, folded with its front) is
+  // tested too when the image gap between the two is covered by something
+  // at least occluder_margin_m nearer to the camera than their combined
+  // plane (occlusion_gap.h): the two parts of an object split by an
+  // occluder in front of it (OSD "occluded objects").
+  bool occluded_parts = false;
+  float occluder_margin_m = 0.01f;  // metres, along the pixel's ray
 
   bool IsValid(std::string* why) const;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "algorithms/core/timing.h"
+#include "algorithms/grouping/occlusion_gap.h"
 #include "algorithms/grouping/surfel_stats.h"
 
 namespace sg {
@@ -98,12 +99,28 @@ void ConvexityPass(const Frame& frame, const GroupingOptions& options,
   }
 }
 
-void CoplanarityPass(const GroupingOptions& options, GroupingState* st,
+// The paper's candidates: no convex relation. With occluded_parts, a pair
+// with one is tested too, but merged only when an occluder covers the image
+// gap between the two (occlusion_gap.h); the groups are those after the
+// convexity pass, so a part's other faces do not count as a gap.
+void CoplanarityPass(const Frame& frame, const LabelImage& labels,
+                     const GroupingOptions& options, GroupingState* st,
                      UnionFind* uf) {
+  const CoplanarityOptions& o = options.coplanarity;
   std::vector<int> eligible;
   for (std::size_t k = 0; k < st->geometry.size(); ++k) {
-    if (!st->small[k] && !st->has_convex[k] && st->geometry[k].has_plane) {
+    if (!st->small[k] && (o.occluded_parts || !st->has_convex[k]) &&
+        st->geometry[k].has_plane) {
       eligible.push_back(static_cast<int>(k));
+    }
+  }
+  std::vector<std::vector<std::uint32_t>> boundaries;
+  std::vector<int> group_of;
+  if (o.occluded_parts) {
+    boundaries = LabelBoundaries(labels);
+    group_of.assign(st->index_of.size(), -1);
+    for (std::size_t l = 1; l < st->index_of.size(); ++l) {
+      if (st->index_of[l] >= 0) group_of[l] = uf->Find(st->index_of[l]);
     }
   }
   for (std::size_t x = 0; x < eligible.size(); ++x) {
@@ -112,10 +129,18 @@ void CoplanarityPass(const GroupingOptions& options, GroupingState* st,
       const SurfelGeometry& b = st->geometry[eligible[y]];
       if (st->graph.Adjacent(a.id, b.id)) continue;
       if (uf->Find(eligible[x]) == uf->Find(eligible[y])) continue;
-      if (TestCoplanarity(a, b, options.coplanarity).coplanar) {
-        ++st->coplanar;
-        uf->Union(eligible[x], eligible[y]);
+      const CoplanarityResult c = TestCoplanarity(a, b, o);
+      if (!c.coplanar) continue;
+      const bool paper = !st->has_convex[eligible[x]] &&
+                         !st->has_convex[eligible[y]];
+      if (!paper &&
+          !GapIsOccluded(frame, labels, group_of, a.id, b.id,
+                         boundaries[a.id], boundaries[b.id], c.combined,
+                         o.occluder_margin_m)) {
+        continue;
       }
+      ++st->coplanar;
+      uf->Union(eligible[x], eligible[y]);
     }
   }
 }
@@ -212,7 +237,9 @@ Status GroupSurfels(const Frame& frame, const GroupingOptions& options,
                                          options.adjacency, &st.graph));
   UnionFind uf(st.geometry.size());
   ConvexityPass(frame, options, &st, &uf);
-  if (options.use_coplanarity) CoplanarityPass(options, &st, &uf);
+  if (options.use_coplanarity) {
+    CoplanarityPass(frame, result->surfel_labels, options, &st, &uf);
+  }
   AttachSmallSurfels(&st, &uf);
   BuildHypotheses(st, &uf, result);
   const int support = MarkSupportAndBackground(

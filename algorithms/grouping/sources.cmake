@@ -4,6 +4,7 @@ list(APPEND SG_ALGORITHMS_SOURCES
   grouping/convexity.cc
   grouping/coplanarity.cc
   grouping/object_grouping.cc
+  grouping/occlusion_gap.cc
   grouping/support_plane.cc
   grouping/surfel_stats.cc)
 # CGAL is used by plane_fit.cc only (linear_least_squares_fitting_3). It is

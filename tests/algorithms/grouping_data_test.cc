@@ -298,6 +298,9 @@ std::vector<Variant> Variants() {
   o.use_coplanarity = false;
   v.push_back({"no co-planarity pass", o});
   o = GroupingOptions();
+  o.coplanarity.occluded_parts = true;
+  v.push_back({"co-planarity also for occluded parts", o});
+  o = GroupingOptions();
   o.convexity.crease_sections = false;
   v.push_back({"sections along the contacts' axis (session 3)", o});
   return v;

@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
+#include "algorithms/grouping/coplanarity.h"
+#include "algorithms/grouping/surfel_stats.h"
+
 #include "tests/algorithms/grouping/synthetic_scene.h"
 
 namespace sg {
@@ -119,6 +125,56 @@ TEST(ObjectGroupingTest, TableSplitByOccluderMergesByCoplanarity) {
   }
 }
 
+TEST(ObjectGroupingTest, BoxSplitByAnOccluderJoinsOnlyWithOccludedParts) {
+  // A long box behind a tall thin one: its top and front are each seen in
+  // two parts, every part folded (convex) with the other face of its side,
+  // so the paper's co-planarity (surfels without a convex relation) cannot
+  // join them; with occluded_parts the tops (and fronts) are co-planar and
+  // the image gap between them is covered by the nearer box.
+  int table;
+  SceneBuilder b = TableScene(&table);
+  const int box = b.AddBox({0.0f, 0.10f, 0.05f}, {0.30f, 0.10f, 0.10f}, 0.0f);
+  const int pole = b.AddBox({0.0f, -0.03f, 0.11f}, {0.04f, 0.04f, 0.22f}, 0.0f);
+  GroupingOptions occluded;
+  occluded.coplanarity.occluded_parts = true;
+  const RenderedScene s = b.Render(kKinectNoise, 11);
+  ASSERT_EQ(s.SurfelsOf(box, 5).size(), 2u) << "the top is seen in two parts";
+  EXPECT_EQ(LabelsCovering(Group(s).object_labels, s.object_ids, box), 2);
+  const SegmentationResult r = Group(s, occluded);
+  EXPECT_EQ(LabelsCovering(r.object_labels, s.object_ids, box), 1) << r.message;
+  EXPECT_NE(HypothesisOf(r, s, box), HypothesisOf(r, s, pole));
+  EXPECT_NE(HypothesisOf(r, s, box), HypothesisOf(r, s, table));
+}
+
+TEST(ObjectGroupingTest, EqualBoxesSideBySideStaySeparateWithOccludedParts) {
+  // Two boxes of equal height with the table seen between them: their tops
+  // and fronts are co-planar, but the gap shows the table behind their
+  // plane, so they are not parts of one occluded object.
+  int table;
+  SceneBuilder b = TableScene(&table);
+  const int left = b.AddBox({-0.10f, 0.10f, 0.05f}, {0.12f, 0.10f, 0.10f}, 0.0f);
+  const int right = b.AddBox({0.10f, 0.10f, 0.05f}, {0.12f, 0.10f, 0.10f}, 0.0f);
+  GroupingOptions occluded;
+  occluded.coplanarity.occluded_parts = true;
+  const RenderedScene s = b.Render(kKinectNoise, 11);
+  const Label top_l = s.SurfelsOf(left, 5).front();
+  const Label top_r = s.SurfelsOf(right, 5).front();
+  // The tops pass the co-planarity test itself; only the gap keeps them apart.
+  std::vector<SurfelGeometry> g;
+  ASSERT_TRUE(GatherSurfelGeometry(s.frame, s.surfel_labels, s.surfels, 1024, &g).ok());
+  ASSERT_TRUE(TestCoplanarity(g[top_l - 1], g[top_r - 1], CoplanarityOptions()).coplanar);
+  const SegmentationResult r = Group(s, occluded);
+  std::map<Label, std::set<int>> objects_of;
+  for (std::size_t i = 0; i < s.object_ids.size(); ++i) {
+    if (r.object_labels[i] != kUnlabeled && s.object_ids[i] != kUnlabeled) {
+      objects_of[r.object_labels[i]].insert(s.object_ids[i]);
+    }
+  }
+  for (const auto& [label, objects] : objects_of) {
+    EXPECT_FALSE(objects.count(left) && objects.count(right)) << r.message;
+  }
+}
+
 TEST(ObjectGroupingTest, OverSegmentedFacesMergeBack) {
   int table;
   SceneBuilder b = TableScene(&table);
@@ -196,6 +252,12 @@ TEST(ObjectGroupingTest, EmptyOrMismatchedInputFails) {
 }
 
 TEST(ObjectGroupingTest, OptionValidation) {
+  {
+    GroupingOptions o;
+    o.coplanarity.occluder_margin_m = -0.01f;
+    std::string why;
+    EXPECT_FALSE(o.IsValid(&why));
+  }
   std::string why;
   EXPECT_TRUE(GroupingOptions().IsValid(&why));
   GroupingOptions o;
