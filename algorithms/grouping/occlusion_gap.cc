@@ -17,8 +17,9 @@ std::vector<std::vector<std::uint32_t>> LabelBoundaries(
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const Label l = d[i];
       if (l == kUnlabeled) continue;
-      const bool edge = (u > 0 && d[i - 1] != l) || (u + 1 < w && d[i + 1] != l) ||
-                        (v > 0 && d[i - w] != l) || (v + 1 < h && d[i + w] != l);
+      const bool edge =
+          (u > 0 && d[i - 1] != l) || (u + 1 < w && d[i + 1] != l) ||
+          (v > 0 && d[i - w] != l) || (v + 1 < h && d[i + w] != l);
       if (edge) out[l].push_back(static_cast<std::uint32_t>(i));
     }
   }
@@ -30,15 +31,18 @@ namespace {
 // Walks the image line from (u0, v0) to (u1, v1); false as soon as a pixel
 // outside the groups ga and gb shows a point that is not in front of the plane.
 bool LineOccluded(const Frame& frame, const LabelImage& labels,
-                  const std::vector<int>& group_of, int ga, int gb, int u0, int v0, int u1, int v1,
-                  const PlaneFit& plane, float margin_m) {
+                  const std::vector<int>& group_of, int ga, int gb, int u0,
+                  int v0, int u1, int v1, const PlaneFit& plane,
+                  float margin_m) {
   const int steps = std::max(std::abs(u1 - u0), std::abs(v1 - v0));
   int nearer = 0;
   for (int s = 1; s < steps; ++s) {
-    const int u = u0 + static_cast<int>(std::lround(
-                           static_cast<double>(u1 - u0) * s / steps));
-    const int v = v0 + static_cast<int>(std::lround(
-                           static_cast<double>(v1 - v0) * s / steps));
+    const int u =
+        u0 +
+        static_cast<int>(std::lround(static_cast<double>(u1 - u0) * s / steps));
+    const int v =
+        v0 +
+        static_cast<int>(std::lround(static_cast<double>(v1 - v0) * s / steps));
     const std::size_t i = labels.Index(u, v);
     const int g = group_of[labels.data()[i]];
     if (g >= 0 && (g == ga || g == gb)) continue;
@@ -65,8 +69,10 @@ bool GapIsOccluded(const Frame& frame, const LabelImage& labels,
                    const PlaneFit& plane, float margin_m) {
   if (boundary_a.empty() || boundary_b.empty()) return false;
   const int w = labels.width();
-  const std::size_t stride_a = std::max<std::size_t>(1, boundary_a.size() / 256);
-  const std::size_t stride_b = std::max<std::size_t>(1, boundary_b.size() / 256);
+  const std::size_t stride_a =
+      std::max<std::size_t>(1, boundary_a.size() / 256);
+  const std::size_t stride_b =
+      std::max<std::size_t>(1, boundary_b.size() / 256);
   long best = std::numeric_limits<long>::max();
   std::uint32_t pa = 0, pb = 0;
   for (std::size_t x = 0; x < boundary_a.size(); x += stride_a) {
@@ -82,12 +88,13 @@ bool GapIsOccluded(const Frame& frame, const LabelImage& labels,
     }
   }
   const int ga = group_of[a], gb = group_of[b];
-  if (!LineOccluded(frame, labels, group_of, ga, gb, pa % w, pa / w, pb % w, pb / w, plane,
-                    margin_m)) {
+  if (!LineOccluded(frame, labels, group_of, ga, gb, pa % w, pa / w, pb % w,
+                    pb / w, plane, margin_m)) {
     return false;
   }
   // Pixel centroids of the two surfels' boundaries (their outlines).
-  const auto centre = [w](const std::vector<std::uint32_t>& px, int* u, int* v) {
+  const auto centre = [w](const std::vector<std::uint32_t>& px, int* u,
+                          int* v) {
     double su = 0, sv = 0;
     for (std::uint32_t i : px) su += i % w, sv += i / w;
     *u = static_cast<int>(std::lround(su / px.size()));
@@ -96,7 +103,8 @@ bool GapIsOccluded(const Frame& frame, const LabelImage& labels,
   int ua, va, ub, vb;
   centre(boundary_a, &ua, &va);
   centre(boundary_b, &ub, &vb);
-  return LineOccluded(frame, labels, group_of, ga, gb, ua, va, ub, vb, plane, margin_m);
+  return LineOccluded(frame, labels, group_of, ga, gb, ua, va, ub, vb, plane,
+                      margin_m);
 }
 
 }  // namespace sg

@@ -24,9 +24,9 @@ std::vector<std::vector<std::uint32_t>> LabelBoundaries(
 // True when both image lines between surfels a and b — the one joining
 // their closest boundary pixels and the one joining the centroids of their
 // outlines — cross, outside the hypotheses of a and b (group_of: group of
-// each surfel label, -1 for none, e.g. label 0), only pixels without a valid point or pixels
-// whose point is at least `margin_m` nearer to the camera than `plane`
-// (the surfels' combined plane) along the pixel's ray, and at least one
+// each surfel label, -1 for none, e.g. label 0), only pixels without a valid
+// point or pixels whose point is at least `margin_m` nearer to the camera than
+// `plane` (the surfels' combined plane) along the pixel's ray, and at least one
 // such nearer pixel. `boundary_*` from LabelBoundaries; at most ~256
 // pixels of each take part in the closest-pair search (an even stride).
 bool GapIsOccluded(const Frame& frame, const LabelImage& labels,
