@@ -66,7 +66,7 @@ Eigen::Vector3f BoundaryDirection(const SurfelGeometry& k,
   const Eigen::Vector3f crease = k.normal.cross(j.normal);
   // |n_k x n_j| is the sine of the angle between the planes (a fold of a
   // or 180 - a: the same planes).
-  if (options.crease_sections &&
+  if (options.crease_sections && crease.norm() > 1e-3f &&
       crease.norm() >= std::sin(std::min(options.min_crease_angle_rad,
                                          1.5707963f))) {
     return crease.normalized();
