@@ -285,6 +285,14 @@ void AddGraspFields(std::vector<OptionField>* t) {
   t->push_back(Num("grasping.protrusion_min_extent_m",
                    SG_METHOD_OPT(grasping.protrusion_min_extent_m), 0.0f,
                    100.0f));
+  t->push_back(Num("grasping.protrusion_noise_sigmas",
+                   SG_METHOD_OPT(grasping.protrusion_noise_sigmas), 0.0f,
+                   100.0f));
+  t->push_back(Num("grasping.protrusion_noise_coeff_per_m",
+                   SG_METHOD_OPT(grasping.protrusion_noise_coeff_per_m), 1e-6f,
+                   1.0f));
+  t->push_back(Bool("grasping.protrusion_include_unlabelled",
+                    SG_METHOD_OPT(grasping.protrusion_include_unlabelled)));
   t->push_back(Num("grasping.min_protrusion_pixels",
                    SG_METHOD_OPT(grasping.min_protrusion_pixels), 1, 10000000));
   t->push_back(Bool("run_grasping", SG_METHOD_OPT(run_grasping)));

@@ -79,6 +79,13 @@ bool GraspOptions::IsValid(std::string* why) const {
         protrusion_min_extent_m >= 0.0f)) {
     return Fail(why, "protrusion_min_extent_m must be >= 0");
   }
+  if (!(std::isfinite(protrusion_noise_sigmas) &&
+        protrusion_noise_sigmas >= 0.0f)) {
+    return Fail(why, "protrusion_noise_sigmas must be >= 0");
+  }
+  if (!Positive(protrusion_noise_coeff_per_m)) {
+    return Fail(why, "protrusion_noise_coeff_per_m must be > 0");
+  }
   if (min_protrusion_pixels < 1) {
     return Fail(why, "min_protrusion_pixels must be >= 1");
   }
@@ -95,6 +102,8 @@ GraspOptions PaperGraspOptions() {
   o.top_grasp_rule = TopGraspRule::kScore;
   o.rank_distance = GraspRankDistance::kMidpoint;
   o.protrusion_min_extent_m = 0.0f;
+  o.protrusion_noise_sigmas = 0.0f;
+  o.protrusion_include_unlabelled = false;
   return o;
 }
 
@@ -112,6 +121,10 @@ GraspOptions CornellGraspOptions() {
   // Cornell's labelled rectangles: finger side median 22 px at the objects'
   // ~0.9 m, i.e. ~3.4 cm (method_notes "Cornell rectangle").
   o.finger_width_m = 0.03f;
+  // Session 4 (method_notes "Session 4"): flat objects 4-10 mm high; k = 4
+  // of {3, 4, 5}, the best on both the real sample and generated scenes.
+  o.protrusion_noise_sigmas = 4.0f;
+  o.protrusion_include_unlabelled = true;
   return o;
 }
 

@@ -147,6 +147,21 @@ struct GraspOptions {
   // (SurfelMinorExtentM) exceeds this, metres, whichever hypothesis holds
   // it (a table grouping did not mark as support). 0 = support planes only.
   float protrusion_min_extent_m = 0.0f;
+  // Not in the paper: with protrusion_noise_sigmas k > 0 (and
+  // support_protrusion_m > 0, which switches the split on), a pixel at depth
+  // z protrudes when its height above the plane exceeds k sigma(z) instead
+  // of the fixed support_protrusion_m: sigma(z) = protrusion_noise_coeff_per_m
+  // * z^2, metres, the Kinect v1 axial noise (Khoshelham & Elberink 2012,
+  // 1.425e-3 z^2; the calibrated Cornell table: 1.40 mm RMS at ~0.9 m,
+  // method_notes "Cornell depth model"). 0 = the fixed threshold.
+  float protrusion_noise_sigmas = 0.0f;
+  float protrusion_noise_coeff_per_m = 1.425e-3f;
+  // Not in the paper: the protrusion split also takes the valid pixels that
+  // no surfel holds (surfel label 0) and that the split surfel encloses
+  // (inside its outer contour in the image): an object lying on the table
+  // whose surface the surfel stage left unlabelled is a hole of the table's
+  // surfel. false = only the split surfel's own pixels.
+  bool protrusion_include_unlabelled = false;
 
   bool IsValid(std::string* why) const;
 };
@@ -166,7 +181,9 @@ GraspOptions PaperGraspOptions();
 // regions standing 10 mm above the support plane, or above any surfel wider
 // than 2 x the opening, are grasped as objects; hypotheses are ranked by
 // their grasping points' distance to the surfel mean; 3 cm fingers (the
-// size of Cornell's labelled rectangles). Also measured on generated
+// size of Cornell's labelled rectangles); the protrusion threshold is
+// 4 sigma(z) of the sensor's axial noise and takes the unlabelled pixels the
+// split surfel encloses. Also measured on generated
 // Cornell-like scenes (method_notes "Session 3").
 GraspOptions CornellGraspOptions();
 

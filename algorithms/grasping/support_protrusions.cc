@@ -56,18 +56,52 @@ void AddRegion(const Frame& frame, const std::vector<std::uint32_t>& pixels,
   out->objects.push_back(std::move(h));
 }
 
-// Splits the regions of `plane` (a surfel of `owner`) standing more than
-// support_protrusion_m above its plane off as surfels of their own.
+// Height above the plane beyond which a pixel at depth z_m protrudes:
+// k sigma(z) with protrusion_noise_sigmas, else support_protrusion_m.
+float ProtrusionThresholdM(const GraspOptions& o, float z_m) {
+  if (o.protrusion_noise_sigmas <= 0.0f) return o.support_protrusion_m;
+  return o.protrusion_noise_sigmas * o.protrusion_noise_coeff_per_m * z_m * z_m;
+}
+
+// The pixels the split looks at: the plane surfel's own and, with
+// protrusion_include_unlabelled, the valid unlabelled pixels inside its outer
+// contour (holes of the surfel where the surfel stage labelled nothing).
+std::vector<std::uint32_t> CandidatePixels(const Frame& frame,
+                                           const LabelImage& labels,
+                                           const Surfel& plane,
+                                           const GraspOptions& options) {
+  std::vector<std::uint32_t> out = plane.pixels;
+  if (!options.protrusion_include_unlabelled) return out;
+  cv::Mat own(frame.height, frame.width, CV_8U, cv::Scalar(0));
+  for (std::uint32_t i : plane.pixels) own.data[i] = 255;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(own, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::Mat enclosed(frame.height, frame.width, CV_8U, cv::Scalar(0));
+  cv::drawContours(enclosed, contours, -1, cv::Scalar(255), cv::FILLED);
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (enclosed.data[i] != 0 && labels.data()[i] == 0 && frame.IsValid(i))
+      out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
+// Splits the regions of `plane` (a surfel of `owner`) standing above its
+// plane (ProtrusionThresholdM) off as surfels of their own.
 void SplitPlane(const Frame& frame, const Surfel& plane,
                 const ObjectHypothesis& owner, const GraspOptions& options,
                 SegmentationResult* out, int* count) {
   Eigen::Vector3f n;
   float d = 0.0f;
   if (!CameraFacingPlane(plane, &n, &d)) return;
+  // The current labels: unlabelled pixels an earlier split took are no
+  // longer 0.
+  const std::vector<std::uint32_t> candidates =
+      CandidatePixels(frame, out->surfel_labels, plane, options);
   cv::Mat mask(frame.height, frame.width, CV_8U, cv::Scalar(0));
-  for (std::uint32_t i : plane.pixels) {
+  for (std::uint32_t i : candidates) {
     if (frame.IsValid(i) &&
-        n.dot(frame.points[i]) + d > options.support_protrusion_m) {
+        n.dot(frame.points[i]) + d >
+            ProtrusionThresholdM(options, frame.points[i].z())) {
       mask.data[i] = 255;
     }
   }
@@ -77,13 +111,16 @@ void SplitPlane(const Frame& frame, const Surfel& plane,
   cv::Mat components;
   const int k = cv::connectedComponents(mask, components, 8, CV_32S);
   std::vector<std::vector<std::uint32_t>> regions(k);
-  for (std::uint32_t i : plane.pixels) {
+  for (std::uint32_t i : candidates) {
     const int c = components.ptr<int>()[i];
     if (c > 0) regions[c].push_back(i);
   }
   for (int c = 1; c < k; ++c) {
     if (static_cast<int>(regions[c].size()) < options.min_protrusion_pixels)
       continue;
+    // Raster order (the unlabelled pixels were appended).
+    if (options.protrusion_include_unlabelled)
+      std::sort(regions[c].begin(), regions[c].end());
     AddRegion(frame, regions[c], n, owner, out);
     if (count != nullptr) ++*count;
   }

@@ -62,6 +62,14 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
   EXPECT_FLOAT_EQ(o.grasping.support_protrusion_m, 0.01f);
   ASSERT_TRUE(SetOption("grasping.protrusion_min_extent_m", "0.17", &run).ok());
   EXPECT_FLOAT_EQ(o.grasping.protrusion_min_extent_m, 0.17f);
+  ASSERT_TRUE(SetOption("grasping.protrusion_noise_sigmas", "4", &run).ok());
+  EXPECT_FLOAT_EQ(o.grasping.protrusion_noise_sigmas, 4.0f);
+  ASSERT_TRUE(
+      SetOption("grasping.protrusion_noise_coeff_per_m", "0.002", &run).ok());
+  EXPECT_FLOAT_EQ(o.grasping.protrusion_noise_coeff_per_m, 0.002f);
+  ASSERT_TRUE(
+      SetOption("grasping.protrusion_include_unlabelled", "true", &run).ok());
+  EXPECT_TRUE(o.grasping.protrusion_include_unlabelled);
   ASSERT_TRUE(SetOption("grasping.rank_distance", "grasp_points", &run).ok());
   EXPECT_EQ(o.grasping.rank_distance, GraspRankDistance::kGraspPoints);
   ASSERT_TRUE(SetOption("run_grasping", "0", &run).ok());

@@ -36,6 +36,10 @@ TEST(GraspOptionsTest, NamedConfigurationsAreValid) {
   // Twice the gripper's opening: surfels no pinch grasp can span.
   EXPECT_FLOAT_EQ(CornellGraspOptions().protrusion_min_extent_m,
                   2.0f * CornellGraspOptions().max_opening_m);
+  EXPECT_EQ(PaperGraspOptions().protrusion_noise_sigmas, 0.0f);
+  EXPECT_FALSE(PaperGraspOptions().protrusion_include_unlabelled);
+  EXPECT_EQ(CornellGraspOptions().protrusion_noise_sigmas, 4.0f);
+  EXPECT_TRUE(CornellGraspOptions().protrusion_include_unlabelled);
 }
 
 TEST(GraspOptionsTest, RejectsEachBadField) {
@@ -67,6 +71,10 @@ TEST(GraspOptionsTest, RejectsEachBadField) {
       "max_evaluated_per_object");
   bad([](GraspOptions& o) { o.protrusion_min_extent_m = -1; },
       "protrusion_min_extent_m");
+  bad([](GraspOptions& o) { o.protrusion_noise_sigmas = -1; },
+      "protrusion_noise_sigmas");
+  bad([](GraspOptions& o) { o.protrusion_noise_coeff_per_m = 0; },
+      "protrusion_noise_coeff_per_m");
   GraspOptions nan;
   nan.max_opening_m = std::numeric_limits<float>::quiet_NaN();
   EXPECT_FALSE(nan.IsValid(nullptr));

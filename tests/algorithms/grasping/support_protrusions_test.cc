@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/grouping/surfel_stats.h"
+#include "datasets/synthetic/objects.h"
 #include "datasets/synthetic/test_scenes.h"
 
 namespace sg {
@@ -105,6 +106,89 @@ TEST(SupportProtrusionsTest, LargeSurfelOfANonSupportObject) {
     on_box += gt.data()[i] == 2;
   }
   EXPECT_GT(static_cast<double>(on_box) / region, 0.95);
+}
+
+// Fraction of the pixels of surfel `id` in `seg` whose ground-truth object is
+// `object`, and their count.
+double FractionOnObject(const Frame& frame, const SegmentationResult& seg,
+                        Label id, Label object, std::size_t* region) {
+  const LabelImage& gt = *frame.ground_truth.object_labels;
+  std::size_t on = 0;
+  *region = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (seg.surfel_labels.data()[i] != id) continue;
+    ++*region;
+    on += gt.data()[i] == object;
+  }
+  return *region == 0 ? 0.0 : static_cast<double>(on) / *region;
+}
+
+TEST(SupportProtrusionsTest, FlatObjectAboveTheSensorNoise) {
+  // A 10 x 6 cm plate 6 mm thick on the table at ~0.9 m with the Kinect
+  // sensor model (axial noise 1.425e-3 z^2 = 1.2 mm, quantisation,
+  // dropouts): below the fixed 10 mm threshold, above 4 sigma(z) = 4.6 mm;
+  // the table's noise alone gives no region.
+  synth::TestSceneOptions to;
+  to.camera_distance_m = 0.9;
+  to.sensor_model = synth::SensorModelOptions();
+  to.seed = 7;
+  synth::Scene scene = synth::BoxOnTableScene(synth::BoxView::kFaceOn, to);
+  const Eigen::Isometry3d pose = scene.objects[0].pose;
+  scene.objects[0] = synth::MakeBoxObject({0.10, 0.06, 0.006}, {});
+  scene.objects[0].pose = pose;
+  const Frame frame = synth::RenderTestScene(scene, to);
+  const SegmentationResult seg = OneSupportSurfel(frame);
+  GraspOptions o;
+  o.support_protrusion_m = 0.01f;
+  SegmentationResult out;
+  int count = -1;
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  EXPECT_EQ(count, 0);
+  o.protrusion_noise_sigmas = 4.0f;
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  ASSERT_EQ(count, 1);
+  std::size_t region = 0;
+  EXPECT_GT(FractionOnObject(frame, out, 2, 2, &region), 0.95);
+  EXPECT_GT(region, 1000u);  // most of the plate's ~3000 pixels
+  // The table alone (the plate removed): no region at 4 sigma.
+  scene.objects.clear();
+  const Frame table = synth::RenderTestScene(scene, to);
+  ASSERT_TRUE(
+      SplitSupportProtrusions(table, OneSupportSurfel(table), o, &out, &count)
+          .ok());
+  EXPECT_EQ(count, 0);
+}
+
+TEST(SupportProtrusionsTest, UnlabelledObjectInsideTheTablesSurfel) {
+  // The surfel stage labelled the table (surfel 1) but left the box's
+  // pixels unlabelled (0): a hole of the table's surfel. Only
+  // protrusion_include_unlabelled finds it.
+  const Frame frame = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
+  SegmentationResult seg = OneSupportSurfel(frame);
+  const LabelImage& gt = *frame.ground_truth.object_labels;
+  std::size_t box_pixels = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (gt.data()[i] == 2) {
+      seg.surfel_labels.data()[i] = 0;
+      box_pixels += frame.IsValid(i);
+    }
+  }
+  ASSERT_TRUE(
+      ComputeSurfelStats(frame, seg.surfel_labels, nullptr, &seg.surfels).ok());
+  seg.objects.front().pixel_count = seg.surfels.front().pixels.size();
+  GraspOptions o;
+  o.support_protrusion_m = 0.01f;
+  SegmentationResult out;
+  int count = -1;
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  EXPECT_EQ(count, 0);
+  o.protrusion_include_unlabelled = true;
+  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
+  ASSERT_EQ(count, 1);
+  std::size_t region = 0;
+  EXPECT_DOUBLE_EQ(FractionOnObject(frame, out, 2, 2, &region), 1.0);
+  EXPECT_GT(region, box_pixels * 9 / 10);
+  EXPECT_EQ(out.objects[1].pixel_count, region);
 }
 
 TEST(SupportProtrusionsTest, MinorExtentOfAStrip) {
