@@ -71,16 +71,34 @@ std::vector<std::uint32_t> CandidatePixels(const Frame& frame,
                                            const Surfel& plane,
                                            const GraspOptions& options) {
   std::vector<std::uint32_t> out = plane.pixels;
-  if (!options.protrusion_include_unlabelled) return out;
-  cv::Mat own(frame.height, frame.width, CV_8U, cv::Scalar(0));
-  for (std::uint32_t i : plane.pixels) own.data[i] = 255;
+  if (!options.protrusion_include_unlabelled || plane.pixels.empty())
+    return out;
+  // Within the surfel's bounding box only (most split surfels are small).
+  const int w = frame.width;
+  int u0 = w, v0 = frame.height, u1 = -1, v1 = -1;
+  for (std::uint32_t i : plane.pixels) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+    v0 = std::min(v0, v);
+    v1 = std::max(v1, v);
+  }
+  cv::Mat own(v1 - v0 + 1, u1 - u0 + 1, CV_8U, cv::Scalar(0));
+  for (std::uint32_t i : plane.pixels) {
+    own.at<std::uint8_t>(static_cast<int>(i / w) - v0,
+                         static_cast<int>(i % w) - u0) = 255;
+  }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(own, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  cv::Mat enclosed(frame.height, frame.width, CV_8U, cv::Scalar(0));
+  cv::Mat enclosed(own.size(), CV_8U, cv::Scalar(0));
   cv::drawContours(enclosed, contours, -1, cv::Scalar(255), cv::FILLED);
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    if (enclosed.data[i] != 0 && labels.data()[i] == 0 && frame.IsValid(i))
-      out.push_back(static_cast<std::uint32_t>(i));
+  for (int v = v0; v <= v1; ++v) {
+    const std::uint8_t* row = enclosed.ptr<std::uint8_t>(v - v0);
+    for (int u = u0; u <= u1; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      if (row[u - u0] != 0 && labels.data()[i] == 0 && frame.IsValid(i))
+        out.push_back(static_cast<std::uint32_t>(i));
+    }
   }
   return out;
 }
