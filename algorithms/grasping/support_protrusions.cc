@@ -56,18 +56,70 @@ void AddRegion(const Frame& frame, const std::vector<std::uint32_t>& pixels,
   out->objects.push_back(std::move(h));
 }
 
-// Splits the regions of `plane` (a surfel of `owner`) standing more than
-// support_protrusion_m above its plane off as surfels of their own.
+// Height above the plane beyond which a pixel at depth z_m protrudes:
+// k sigma(z) with protrusion_noise_sigmas, else support_protrusion_m.
+float ProtrusionThresholdM(const GraspOptions& o, float z_m) {
+  if (o.protrusion_noise_sigmas <= 0.0f) return o.support_protrusion_m;
+  return o.protrusion_noise_sigmas * o.protrusion_noise_coeff_per_m * z_m * z_m;
+}
+
+// The pixels the split looks at: the plane surfel's own and, with
+// protrusion_include_unlabelled, the valid unlabelled pixels inside its outer
+// contour (holes of the surfel where the surfel stage labelled nothing).
+std::vector<std::uint32_t> CandidatePixels(const Frame& frame,
+                                           const LabelImage& labels,
+                                           const Surfel& plane,
+                                           const GraspOptions& options) {
+  std::vector<std::uint32_t> out = plane.pixels;
+  if (!options.protrusion_include_unlabelled || plane.pixels.empty())
+    return out;
+  // Within the surfel's bounding box only (most split surfels are small).
+  const int w = frame.width;
+  int u0 = w, v0 = frame.height, u1 = -1, v1 = -1;
+  for (std::uint32_t i : plane.pixels) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+    v0 = std::min(v0, v);
+    v1 = std::max(v1, v);
+  }
+  cv::Mat own(v1 - v0 + 1, u1 - u0 + 1, CV_8U, cv::Scalar(0));
+  for (std::uint32_t i : plane.pixels) {
+    own.at<std::uint8_t>(static_cast<int>(i / w) - v0,
+                         static_cast<int>(i % w) - u0) = 255;
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(own, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::Mat enclosed(own.size(), CV_8U, cv::Scalar(0));
+  cv::drawContours(enclosed, contours, -1, cv::Scalar(255), cv::FILLED);
+  for (int v = v0; v <= v1; ++v) {
+    const std::uint8_t* row = enclosed.ptr<std::uint8_t>(v - v0);
+    for (int u = u0; u <= u1; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      if (row[u - u0] != 0 && labels.data()[i] == 0 && frame.IsValid(i))
+        out.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  return out;
+}
+
+// Splits the regions of `plane` (a surfel of `owner`) standing above its
+// plane (ProtrusionThresholdM) off as surfels of their own.
 void SplitPlane(const Frame& frame, const Surfel& plane,
                 const ObjectHypothesis& owner, const GraspOptions& options,
                 SegmentationResult* out, int* count) {
   Eigen::Vector3f n;
   float d = 0.0f;
   if (!CameraFacingPlane(plane, &n, &d)) return;
+  // The current labels: unlabelled pixels an earlier split took are no
+  // longer 0.
+  const std::vector<std::uint32_t> candidates =
+      CandidatePixels(frame, out->surfel_labels, plane, options);
   cv::Mat mask(frame.height, frame.width, CV_8U, cv::Scalar(0));
-  for (std::uint32_t i : plane.pixels) {
+  for (std::uint32_t i : candidates) {
     if (frame.IsValid(i) &&
-        n.dot(frame.points[i]) + d > options.support_protrusion_m) {
+        n.dot(frame.points[i]) + d >
+            ProtrusionThresholdM(options, frame.points[i].z())) {
       mask.data[i] = 255;
     }
   }
@@ -77,13 +129,16 @@ void SplitPlane(const Frame& frame, const Surfel& plane,
   cv::Mat components;
   const int k = cv::connectedComponents(mask, components, 8, CV_32S);
   std::vector<std::vector<std::uint32_t>> regions(k);
-  for (std::uint32_t i : plane.pixels) {
+  for (std::uint32_t i : candidates) {
     const int c = components.ptr<int>()[i];
     if (c > 0) regions[c].push_back(i);
   }
   for (int c = 1; c < k; ++c) {
     if (static_cast<int>(regions[c].size()) < options.min_protrusion_pixels)
       continue;
+    // Raster order (the unlabelled pixels were appended).
+    if (options.protrusion_include_unlabelled)
+      std::sort(regions[c].begin(), regions[c].end());
     AddRegion(frame, regions[c], n, owner, out);
     if (count != nullptr) ++*count;
   }
