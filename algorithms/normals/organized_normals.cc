@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/core/target_clones.h"
+
 namespace sg {
 namespace {
 
@@ -35,7 +37,7 @@ static_assert(sizeof(Moments) == 10 * sizeof(double));
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
 // Beside the moments, an integral of the depth-discontinuity mask tells
 // whether a window holds an edge pixel. An invalid point adds zeros.
-__attribute__((target_clones("avx2", "default"))) void BuildIntegralRow(
+SG_TARGET_CLONES_AVX2 void BuildIntegralRow(
     int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
     const Moments* __restrict above, Moments* __restrict cur,
     const std::int32_t* __restrict edge_above, std::int32_t* __restrict edge_cur) {
@@ -137,7 +139,7 @@ struct RowScratch {
 // distance to the nearest edge pixel minus one); then the covariance of a
 // clean window with enough valid points. Pixels with no clean window at the
 // smallest half-size are marked pending (filled from a neighbour later).
-__attribute__((target_clones("avx2", "default"))) void WindowCovariances(
+SG_TARGET_CLONES_AVX2 void WindowCovariances(
     const RowWindows& g, const Eigen::Vector3f* __restrict p,
     std::uint8_t* __restrict pending, RowScratch* s) {
   const int w = g.width;
@@ -194,7 +196,7 @@ __attribute__((target_clones("avx2", "default"))) void WindowCovariances(
 // (Every array is a parameter of its own: GCC vectorises this loop only when
 // it sees each one as a distinct restrict pointer. The AoS output is written
 // by the caller: interleaved stores stop the vectorisation.)
-__attribute__((target_clones("avx2", "default"))) void RowNormals(
+SG_TARGET_CLONES_AVX2 void RowNormals(
     int w, const float* __restrict cov_a, const float* __restrict cov_b,
     const float* __restrict cov_c, const float* __restrict cov_d,
     const float* __restrict cov_e, const float* __restrict cov_f,
@@ -252,7 +254,7 @@ inline std::uint8_t Jump(float zi, float zj, float factor) {
 // Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
 // down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
 // over the depths (stride 3 in the xyz array) so it vectorises.
-__attribute__((target_clones("avx2", "default"))) void RowJumps(
+SG_TARGET_CLONES_AVX2 void RowJumps(
     int w, const float* __restrict xyz, const float* __restrict below, float factor,
     std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
   for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "algorithms/core/target_clones.h"
 #include "algorithms/surfels/fast_angles.h"
 
 namespace sg {
@@ -18,7 +19,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // arrays form with zeros and a zero weight at invalid pixels, so the loops
 // have no branches and vectorise; cloned for AVX2 (dispatched at load time,
 // no FMA, so both versions give the same bits).
-__attribute__((target_clones("avx2", "default"))) void AccumulateSameRow(
+SG_TARGET_CLONES_AVX2 void AccumulateSameRow(
     int u_begin, int u_end, std::size_t i0, std::size_t j0,
     const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
     const float* __restrict weight, float* __restrict sum, float* __restrict angle) {
@@ -36,7 +37,7 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateSameRow(
 // The same for an offset (dv, du) with dv > 0: the i-side (row v) and the
 // j-side (row v + dv) are disjoint, so one loop adds to both (each sum
 // receives its terms in the same order as with separate loops).
-__attribute__((target_clones("avx2", "default"))) void AccumulateOtherRow(
+SG_TARGET_CLONES_AVX2 void AccumulateOtherRow(
     int u_begin, int u_end, const float* __restrict nxi, const float* __restrict nyi,
     const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
     const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
@@ -83,7 +84,7 @@ void NeighbourCounts(int w, int h, int radius, const float* weight, float* count
 // Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
 // free so it vectorises: the atan2 form of Eq. 4 equals acos of the cosine
 // for unit vectors.
-__attribute__((target_clones("avx2", "default"))) void SoaNormalsAndGamma(
+SG_TARGET_CLONES_AVX2 void SoaNormalsAndGamma(
     std::size_t n, const Eigen::Vector3f* __restrict points,
     const Eigen::Vector3f* __restrict normals, float* __restrict nx, float* __restrict ny,
     float* __restrict nz, float* __restrict weight, float* __restrict gamma,
@@ -141,7 +142,7 @@ namespace {
 
 // OpenCV's 8-bit Lab rescaled to L in [0, 100] and a, b centred on 0; NaN
 // where `valid` is given and 0.
-__attribute__((target_clones("avx2", "default"))) void RescaleLab(
+SG_TARGET_CLONES_AVX2 void RescaleLab(
     std::size_t n, const std::uint8_t* __restrict lab8, const std::uint8_t* __restrict valid,
     float* __restrict lab) {
   for (std::size_t i = 0; i < n; ++i) {

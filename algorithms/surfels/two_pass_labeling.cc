@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/core/target_clones.h"
+
 namespace sg {
 namespace {
 
@@ -53,7 +55,7 @@ struct ComparatorConstants {
 // arrays are copied into local restrict pointers: the byte outputs may
 // alias anything, and GCC would otherwise reload the struct's pointers after
 // every store and vectorise nothing.
-__attribute__((target_clones("avx2", "default"))) void RowComparisons(
+SG_TARGET_CLONES_AVX2 void RowComparisons(
     int w, const RowArrays& cur, const RowArrays* prev, const ComparatorConstants& c,
     std::uint8_t* __restrict out_left, std::uint8_t* __restrict out_diag,
     std::uint8_t* __restrict out_top) {
@@ -108,7 +110,7 @@ __attribute__((target_clones("avx2", "default"))) void RowComparisons(
 }
 
 // Structure-of-arrays copy of the points (vectorised de-interleave).
-__attribute__((target_clones("avx2", "default"))) void SplitXyz(
+SG_TARGET_CLONES_AVX2 void SplitXyz(
     std::size_t n, const float* __restrict xyz, float* __restrict x, float* __restrict y,
     float* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
