@@ -8,6 +8,10 @@ target_link_libraries(sg_fuzz_support PUBLIC sg::core PRIVATE sg_warnings)
 
 add_executable(make_fuzz_seeds make_fuzz_seeds.cc)
 target_link_libraries(make_fuzz_seeds PRIVATE sg::datasets sg_warnings)
+# The experiment_fuzzer's seeds include the shipped configs and the
+# committed report's experiment.json files, read from the source tree.
+target_compile_definitions(make_fuzz_seeds PRIVATE
+                           SG_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(SG_FUZZ_SEEDS "${CMAKE_CURRENT_BINARY_DIR}/seeds")
 add_test(NAME fuzz.seeds COMMAND make_fuzz_seeds "${SG_FUZZ_SEEDS}")
@@ -40,6 +44,7 @@ sg_add_fuzzer(cornell_fuzzer LIBS sg::datasets)
 sg_add_fuzzer(image_fuzzer LIBS sg::datasets)
 sg_add_fuzzer(wrgbd_fuzzer LIBS sg::datasets)
 sg_add_fuzzer(option_fuzzer LIBS sg::experiments)
+sg_add_fuzzer(experiment_fuzzer LIBS sg::experiments)
 
 # `./run fuzz` builds this target and reads the list of fuzzers.
 add_custom_target(fuzzers DEPENDS make_fuzz_seeds ${SG_FUZZERS})

@@ -169,6 +169,47 @@ void OptionSeeds(const fs::path& root) {
   c.Add(std::string(1, '\1') + "\x05" + "0.25");
 }
 
+// The experiment readers: every shipped config (selector 0), a result.json
+// of each kind of frame (1) and the committed report's experiment.json
+// files (2), all from the source tree or written out here.
+void ExperimentSeeds(const fs::path& root) {
+  Corpus c(root, "experiment_fuzzer");
+  const fs::path source = SG_FUZZ_SOURCE_DIR;
+  for (const char* config :
+       {"fig6", "table1_wrgbd", "table2_osd", "table3_cornell",
+        "ablation_refinement", "ablation_grouping"}) {
+    c.AddFile((source / "experiments/configs" / config).string() + ".yaml", 0);
+  }
+  const std::string head =
+      "{\n  \"format\": 1,\n  \"frame\": \"learn0\",\n  \"index\": 3,\n"
+      "  \"category\": \"stacked\",\n  \"status\": \"ok\",\n"
+      "  \"error\": \"\",\n  \"time_ms\": 41.250,\n  \"cpu_ms\": 40.125,\n"
+      "  \"load_ms\": 3.500,\n  \"eval_ms\": 1.000,\n"
+      "  \"stages_ms\": {\"normals\": 8.400, \"surfels\": 12.000},\n"
+      "  \"segments\": 12,\n  \"objects\": 3,\n  \"grasps\": 2,\n";
+  c.Add(std::string(1, '\1') + head +
+        "  \"metrics\": {\"boundary_recall_3d\": 0.931, "
+        "\"osd_object_precision\": 0.96, \"osd_object_gt_objects\": 3},\n"
+        "  \"notes\": [\"a note\"],\n"
+        "  \"osd_objects\": [{\"level\": \"part\", \"gt_label\": 2, "
+        "\"segment\": 5, \"gt_pixels\": 1200, \"segment_pixels\": 1100, "
+        "\"overlap_pixels\": 1000, \"precision\": 0.91, \"recall\": 0.83}],\n"
+        "  \"wrgbd_boxes\": [{\"category\": \"bowl\", \"instance\": 2, "
+        "\"best_iou\": 0.61, \"detected\": true}],\n"
+        "  \"cornell\": {\"has_prediction\": true, \"center_distance_px\": 12.5, "
+        "\"best_iou\": 0.3, \"point\": true, \"orientation\": false, "
+        "\"rectangle\": false, \"object_id\": \"12\"}\n}\n");
+  c.Add(std::string(1, '\1') +
+        "{\"format\": 1, \"frame\": \"pcd0100\", \"index\": 0, "
+        "\"status\": \"failed\", \"error\": \"no valid point\", "
+        "\"metrics\": {\"cornell_point\": null}, \"cornell\": null}\n");
+  for (const char* run : {"table1_wrgbd", "table3_cornell"}) {
+    c.AddFile((source / "paper/report/provenance" / run / "experiment.json")
+                  .string(),
+              2);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -185,6 +226,7 @@ int main(int argc, char** argv) {
   ImageSeeds(root, tmp);
   WrgbdSeeds(root, tmp);
   OptionSeeds(root);
+  ExperimentSeeds(root);
   fs::remove_all(tmp);
   return g_failures == 0 ? 0 : 1;
 }
