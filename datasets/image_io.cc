@@ -57,10 +57,36 @@ Status CheckPngStructure(const std::string& path, std::uint64_t file_bytes) {
   return Status::Ok();
 }
 
+// Only the formats the datasets use (PNG, TIFF) and common RGB ones (JPEG,
+// BMP, PNM) reach imread: it tries every codec OpenCV was built with, and
+// Debian's GDCM (DICOM) decoder aborts on an assert for a corrupt file with
+// "DICM" at byte 128 (found by image_fuzzer), so a hostile depth.png could
+// kill the process.
+Status CheckKnownImageFormat(const std::string& path) {
+  unsigned char h[4] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(h), sizeof(h));
+  const auto n = in.gcount();
+  const bool png = n >= 4 && h[0] == 0x89 && h[1] == 'P' && h[2] == 'N' &&
+                   h[3] == 'G';
+  const bool tiff = n >= 4 && ((h[0] == 'I' && h[1] == 'I' && h[2] == 42 &&
+                                h[3] == 0) ||
+                               (h[0] == 'M' && h[1] == 'M' && h[2] == 0 &&
+                                h[3] == 42));
+  const bool jpeg = n >= 3 && h[0] == 0xff && h[1] == 0xd8 && h[2] == 0xff;
+  const bool bmp = n >= 2 && h[0] == 'B' && h[1] == 'M';
+  const bool pnm = n >= 2 && h[0] == 'P' && h[1] >= '1' && h[1] <= '6';
+  if (png || tiff || jpeg || bmp || pnm) return Status::Ok();
+  return DataLossError(path +
+                       ": not a PNG, TIFF, JPEG, BMP or PNM image (unknown "
+                       "file signature)");
+}
+
 // imread reports undecodable data as an empty image; some codecs throw.
 Status Decode(const std::string& path, int flags, cv::Mat* image) {
   std::uint64_t file_bytes = 0;
   SG_RETURN_IF_ERROR(CheckReadableFile(path, &file_bytes));
+  SG_RETURN_IF_ERROR(CheckKnownImageFormat(path));
   SG_RETURN_IF_ERROR(CheckPngStructure(path, file_bytes));
   // OpenCV logs decoder trouble on stderr; failures are reported as Status.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);

@@ -136,7 +136,7 @@ TEST(ImageReadTest, RejectsRandomBytesAndTruncatedImages) {
   DepthImage d;
   Status s = ReadDepthImage(dir.File("random.png"), DepthUnits::kAuto, &d);
   EXPECT_EQ(s.code(), StatusCode::kDataLoss);
-  EXPECT_THAT(s.message(), HasSubstr("cannot be decoded"));
+  EXPECT_THAT(s.message(), HasSubstr("random.png: "));
 
   ASSERT_TRUE(
       WriteRgbPng(dir.File("c.png"), testing::MakeTestFrame(64, 64)).ok());
@@ -153,6 +153,33 @@ TEST(ImageReadTest, RejectsRandomBytesAndTruncatedImages) {
   s = ReadDepthImage(dir.File("d.tiff"), DepthUnits::kMetres, &d);
   EXPECT_EQ(s.code(), StatusCode::kDataLoss);
   EXPECT_THAT(s.message(), HasSubstr("d.tiff: cannot be decoded"));
+}
+
+// image_fuzzer crasher: a broken PNG signature, two PNG fragments and
+// "DICM" at byte 128. imread handed it to the GDCM (DICOM) decoder, which
+// aborted on an assert; files without a known image signature are now
+// rejected before imread.
+TEST(ImageReadTest, RejectsAFileOfUnknownSignatureBeforeImread) {
+  testing::ScratchDir dir;
+  static const char kCrasher[] =
+      "\x89\x50\x4e\x00\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d"
+      "\x49\x48\x44\x52\x00\x00\x00\x05\x00\x00\x00\x04\x10\x00\x00\x00"
+      "\x00\x34\xc8\x76\xdf\x00\x00\x00\x2d\x49\x44\x41\x54\x08\x1d\x05"
+      "\xc1\x01\x11\x80\x30\x0c\x00\xb1\xf5\xf6\x0e\xf0\x80\x08\x2c\x4d"
+      "\x01\x82\x63\x00\x05\x24\xb3\xd6\x96\x64\xae\x38\x49\xe6\xfe\x92"
+      "\x64\x9e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x17\x52\x44\x00"
+      "\x00\x00\x05\x00\x00\x00\x04\x10\x00\x00\x00\x00\x33\x46\x76\xdf"
+      "\x00\x00\x00\x22\x49\x44\x41\x54\x08\x1d\x63\x64\x7a\xc7\x00\x04"
+      "DICM";
+  std::ofstream(dir.File("depth.png"), std::ios::binary)
+      .write(kCrasher, sizeof(kCrasher) - 1);
+  DepthImage d;
+  const Status s = ReadDepthImage(dir.File("depth.png"), DepthUnits::kAuto, &d);
+  EXPECT_EQ(s.code(), StatusCode::kDataLoss);
+  EXPECT_THAT(s.message(), HasSubstr("depth.png: not a PNG, TIFF"));
+  LabelImage labels;
+  EXPECT_EQ(ReadLabelPng(dir.File("depth.png"), &labels).code(),
+            StatusCode::kDataLoss);
 }
 
 TEST(ImageReadTest, RejectsAPngClaimingMorePixelsThanItCanHold) {
