@@ -1,5 +1,7 @@
 // SG_SIMD_CLONES: function multi-versioning for the per-pixel kernels of the
-// front end (normals, features, two-pass comparator). The compiler builds
+// front end (normals, features, two-pass comparator). SG_AVX2_CLONES: the
+// same with AVX2 and baseline only (no FMA in either, so no contraction to
+// switch off), for the surfel stage's per-surfel sums (run_sums.h). The compiler builds
 // the function three times — x86-64-v4 (AVX-512), AVX2 and baseline SSE2 —
 // and one is picked at load time from the CPU's features.
 //
@@ -29,6 +31,12 @@
 #if __has_feature(thread_sanitizer)
 #define SG_NO_SIMD_CLONES 1
 #endif
+#endif
+
+#if defined(SG_NO_SIMD_CLONES)
+#define SG_AVX2_CLONES
+#else
+#define SG_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #endif
 
 #if defined(SG_NO_SIMD_CLONES)

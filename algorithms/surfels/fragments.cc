@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/run_sums.h"
 
 namespace sg {
@@ -52,7 +53,7 @@ std::vector<std::uint32_t> CountCorePixels(int w, int h,
 // The Lab (lanes 0-2) and beta (lane 3) sums of one run, each channel
 // added in pixel order as a scalar loop would (run_sums.h); `readable`: how
 // many entries lab holds from the run's first pixel on.
-__attribute__((target_clones("avx2", "default"))) void SumLabBeta(
+SG_AVX2_CLONES void SumLabBeta(
     const Eigen::Vector3f* __restrict lab, const float* __restrict beta, std::size_t len,
     std::size_t readable, double out[4]) {
   Double4 sum = {};

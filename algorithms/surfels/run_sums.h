@@ -13,7 +13,6 @@ namespace sg {
 typedef double Double4 __attribute__((vector_size(32), aligned(8)));
 typedef double Double2 __attribute__((vector_size(16), aligned(8)));
 typedef float Float4 __attribute__((vector_size(16), aligned(4)));
-typedef int Int4 __attribute__((vector_size(16)));
 
 // (x, y, z, 0) of *p in double. With p_plus_one_readable (p + 1 lies inside
 // the same array) the point is loaded as one 16-byte block. (An out
@@ -24,7 +23,7 @@ inline void LoadXyz(const Eigen::Vector3f* p, bool p_plus_one_readable,
   Float4 f;
   if (p_plus_one_readable) {
     std::memcpy(&f, p, sizeof(f));
-    f = __builtin_shuffle(f, Float4{}, Int4{0, 1, 2, 4});
+    f = __builtin_shufflevector(f, Float4{}, 0, 1, 2, 4);
   } else {
     f = Float4{p->x(), p->y(), p->z(), 0.0f};
   }

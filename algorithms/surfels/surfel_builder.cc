@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/run_sums.h"
 
 namespace sg {
@@ -27,7 +28,7 @@ struct Accumulator {
 // One run of equal labels [u0, u1) of row v (pixel indices i0 + u - u0):
 // the sums, and the pixel and boundary lists. Invalid normals or features
 // add zero (the sums start at +0 and x + 0 == x for every sum reached).
-__attribute__((target_clones("avx2", "default"))) void AccumulateRun(
+SG_AVX2_CLONES void AccumulateRun(
     const Eigen::Vector3f* __restrict points, const Eigen::Vector3f* __restrict normals,
     const std::uint8_t* __restrict features_valid, const Eigen::Vector3f* __restrict lab_px,
     const float* __restrict beta, std::size_t i0, std::size_t len, std::size_t size,
@@ -35,7 +36,6 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateRun(
   Double4 sp = {}, spp0 = {}, sn = {}, sl = {};
   Double2 spp1 = {};
   double sb = 0.0;
-  typedef long long Long4 __attribute__((vector_size(32)));
   for (std::size_t j = 0; j < len; ++j) {
     const std::size_t i = i0 + j;
     const bool next = i + 1 < size;
@@ -43,7 +43,8 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateRun(
     LoadXyz(points + i, next, &p);
     sp += p;
     // xx, xy, xz, yy and yz, zz: the products of the scalar formulas.
-    spp0 += __builtin_shuffle(p, Long4{0, 0, 0, 1}) * __builtin_shuffle(p, Long4{0, 1, 2, 1});
+    spp0 += __builtin_shufflevector(p, p, 0, 0, 0, 1) *
+            __builtin_shufflevector(p, p, 0, 1, 2, 1);
     spp1 += Double2{p[1], p[2]} * Double2{p[2], p[2]};
     const bool nv = std::isfinite(normals[i].x());
     LoadXyz(normals + i, next, &vn);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "algorithms/core/check.h"
+#include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/fast_angles.h"
 #include "algorithms/surfels/run_sums.h"
 
@@ -65,7 +66,7 @@ inline std::array<std::uint8_t, 3> BinsOf(const Eigen::Vector3f& p, const Eigen:
 // The same arithmetic as BinsOf.
 constexpr int kRunChunk = 256;
 
-__attribute__((target_clones("avx2", "default"))) void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
+SG_AVX2_CLONES void RunBins(const Eigen::Vector3f* p, const Eigen::Vector3f* nrm, int n,
              const Eigen::Vector3f& c, const Eigen::Vector3f& nk, int num_bins,
              std::int32_t* __restrict out) {
   alignas(16) float vx[kRunChunk], vy[kRunChunk], vz[kRunChunk];
@@ -104,7 +105,7 @@ struct RunSum {
   double beta = 0.0;
 };
 
-__attribute__((target_clones("avx2", "default"))) void SumRun(
+SG_AVX2_CLONES void SumRun(
     const Eigen::Vector3f* __restrict p, const Eigen::Vector3f* __restrict nrm,
     const Eigen::Vector3f* __restrict lab, const float* __restrict beta, std::size_t len,
     std::size_t readable, RunSum* out) {
