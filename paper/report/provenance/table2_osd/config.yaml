@@ -25,6 +25,12 @@ methods:
   - name: surfelgrasp
     label: surfelgrasp-normal-split
     set: {run_grasping: false, surfels.normal_split.enabled: true}
+  # Not in the paper either: the split plus co-planarity for the parts of
+  # an object split by an occluder (grouping.coplanarity.occluded_parts,
+  # method_notes "Sec. 3.2 Grouping", session 4).
+  - name: surfelgrasp
+    label: surfelgrasp-variant
+    set: {run_grasping: false, surfels.normal_split.enabled: true, grouping.coplanarity.occluded_parts: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc

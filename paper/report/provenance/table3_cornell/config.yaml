@@ -5,9 +5,11 @@
 # method runs with the Cornell settings of CornellGraspOptions()
 # (algorithms/grasping/grasp_options.h: +-4 deg symmetry, 10 mm collision
 # threshold and bins, the top grasp nearest the image centre, minor support
-# surfels and 10 mm protrusions of the support or of surfels wider than
-# 17 cm grasped, ranking by the grasping points' distance to the surfel
-# mean, 3 cm fingers); grasp-pca, grasp-top and grasp-antipodal replace its
+# surfels and protrusions of the support or of surfels wider than 17 cm
+# grasped (regions more than 4 sigma(z) of the axial sensor noise above the
+# surfel's plane, with the unlabelled pixels the surfel encloses), ranking
+# by the grasping points' distance to the surfel mean, 3 cm fingers);
+# grasp-pca, grasp-top and grasp-antipodal replace its
 # grasp selection (segmentation by the paper's method).
 name: table3_cornell
 description: "Table 3: Cornell grasp selection, point / orientation / rectangle metrics (5 image-wise folds)"
@@ -29,6 +31,8 @@ methods:
       grasping.protrusion_min_extent_m: 0.17
       grasping.rank_distance: grasp_points
       grasping.finger_width_m: 0.03
+      grasping.protrusion_noise_sigmas: 4
+      grasping.protrusion_include_unlabelled: true
   - name: grasp-pca
   - name: grasp-top
   - name: grasp-antipodal
