@@ -12,6 +12,7 @@
 #include "datasets/synthetic/test_scenes.h"
 #include "tests/support/analytic_scene.h"
 #include "tests/support/test_data.h"
+#include "tests/support/test_scene_options.h"
 
 namespace sg {
 namespace {
@@ -150,11 +151,7 @@ void ExpectBetaAsPlainEq3(const Frame& frame, const std::string& name, int row_s
 }
 
 TEST(PointFeaturesTest, BetaEqualsAPlainEq3OnRealAndGeneratedFrames) {
-  synth::TestSceneOptions noisy;
-  noisy.sensor_model = synth::SensorModelOptions();
-  noisy.seed = 5;
-  noisy.width = 320, noisy.height = 240;  // the centre of the Kinect image
-  noisy.intrinsics.cx_px -= 160, noisy.intrinsics.cy_px -= 120;
+  const synth::TestSceneOptions noisy = testing::NoisyKinectCentre(5);
   ExpectBetaAsPlainEq3(synth::MakeSmallBoxOnBox(noisy), "generated small box on box", 1);
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;

@@ -9,6 +9,7 @@
 #include "datasets/pcd_io.h"
 #include "datasets/synthetic/test_scenes.h"
 #include "tests/support/test_data.h"
+#include "tests/support/test_scene_options.h"
 
 namespace sg {
 namespace {
@@ -166,11 +167,7 @@ void ExpectSameAsReference(const Frame& frame, const std::string& name) {
 }
 
 TEST(TwoPassLabelingTest, EqualsAFloodFillOnRealAndGeneratedFrames) {
-  synth::TestSceneOptions noisy;
-  noisy.sensor_model = synth::SensorModelOptions();
-  noisy.seed = 3;
-  noisy.width = 320, noisy.height = 240;  // the centre of the Kinect image
-  noisy.intrinsics.cx_px -= 160, noisy.intrinsics.cy_px -= 120;
+  const synth::TestSceneOptions noisy = testing::NoisyKinectCentre(3);
   ExpectSameAsReference(synth::MakeSmallBoxOnBox(noisy), "generated small box on box");
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
