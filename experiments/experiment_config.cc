@@ -68,7 +68,11 @@ Status ParseSweep(const YamlReader& r, const YAML::Node& node,
     if (!it->second.IsSequence() || it->second.size() == 0) {
       return r.Error(it->first, at + ": a sweep needs a non-empty list");
     }
-    for (const YAML::Node& v : it->second) {
+    // A named copy: it->second belongs to the iterator's temporary proxy,
+    // which a range-for over it->second would destroy before the loop
+    // (stack-use-after-scope; experiment_fuzzer on the fig6 config).
+    const YAML::Node values = it->second;
+    for (const YAML::Node& v : values) {
       if (!v.IsScalar()) return r.Error(v, at + ": values must be scalars");
       if (check)
         SG_RETURN_IF_ERROR(CheckSetting(r, v, at, axis.key, v.Scalar()));
