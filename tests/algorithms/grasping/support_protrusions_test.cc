@@ -29,14 +29,21 @@ SegmentationResult OneSupportSurfel(const Frame& frame,
   return seg;
 }
 
+// The number of regions SplitSupportProtrusions splits off (-1 when it
+// fails, which fails the test).
+int RegionsSplitOff(const Frame& frame, const SegmentationResult& seg,
+                    const GraspOptions& o, SegmentationResult* out) {
+  int count = -1;
+  const Status s = SplitSupportProtrusions(frame, seg, o, out, &count);
+  EXPECT_TRUE(s.ok()) << s.ToString();
+  return s.ok() ? count : -1;
+}
+
 TEST(SupportProtrusionsTest, OffIsACopy) {
   const Frame frame = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
   const SegmentationResult seg = OneSupportSurfel(frame);
   SegmentationResult out;
-  int count = -1;
-  ASSERT_TRUE(
-      SplitSupportProtrusions(frame, seg, GraspOptions(), &out, &count).ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(frame, seg, GraspOptions(), &out), 0);
   EXPECT_EQ(out.surfel_labels.data(), seg.surfel_labels.data());
   EXPECT_EQ(out.objects.size(), 1u);
 }
@@ -84,13 +91,11 @@ TEST(SupportProtrusionsTest, LargeSurfelOfANonSupportObject) {
   o.support_protrusion_m = 0.01f;
   SegmentationResult out;
   int count = -1;
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(frame, seg, o, &out), 0);
   const float extent = SurfelMinorExtentM(frame, seg.surfels.front());
   EXPECT_GT(extent, 0.17f);  // the table, far wider than the gripper
   o.protrusion_min_extent_m = extent + 0.01f;  // just too wide: not split
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(frame, seg, o, &out), 0);
   o.protrusion_min_extent_m = 0.17f;  // 2 x the 8.5 cm opening
   ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
   ASSERT_GE(count, 1);
@@ -141,22 +146,16 @@ TEST(SupportProtrusionsTest, FlatObjectAboveTheSensorNoise) {
   GraspOptions o;
   o.support_protrusion_m = 0.01f;
   SegmentationResult out;
-  int count = -1;
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(frame, seg, o, &out), 0);
   o.protrusion_noise_sigmas = 4.0f;
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  ASSERT_EQ(count, 1);
+  ASSERT_EQ(RegionsSplitOff(frame, seg, o, &out), 1);
   std::size_t region = 0;
   EXPECT_GT(FractionOnObject(frame, out, 2, 2, &region), 0.95);
   EXPECT_GT(region, 1000u);  // most of the plate's ~3000 pixels
   // The table alone (the plate removed): no region at 4 sigma.
   scene.objects.clear();
   const Frame table = synth::RenderTestScene(scene, to);
-  ASSERT_TRUE(
-      SplitSupportProtrusions(table, OneSupportSurfel(table), o, &out, &count)
-          .ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(table, OneSupportSurfel(table), o, &out), 0);
 }
 
 TEST(SupportProtrusionsTest, UnlabelledObjectInsideTheTablesSurfel) {
@@ -179,12 +178,9 @@ TEST(SupportProtrusionsTest, UnlabelledObjectInsideTheTablesSurfel) {
   GraspOptions o;
   o.support_protrusion_m = 0.01f;
   SegmentationResult out;
-  int count = -1;
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  EXPECT_EQ(count, 0);
+  EXPECT_EQ(RegionsSplitOff(frame, seg, o, &out), 0);
   o.protrusion_include_unlabelled = true;
-  ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &out, &count).ok());
-  ASSERT_EQ(count, 1);
+  ASSERT_EQ(RegionsSplitOff(frame, seg, o, &out), 1);
   std::size_t region = 0;
   EXPECT_DOUBLE_EQ(FractionOnObject(frame, out, 2, 2, &region), 1.0);
   EXPECT_GT(region, box_pixels * 9 / 10);
