@@ -203,6 +203,17 @@ void AddGroupingFields(std::vector<OptionField>* t) {
   t->push_back(Num("grouping.convexity.min_crease_angle_rad",
                    SG_METHOD_OPT(grouping.convexity.min_crease_angle_rad), 0.0f,
                    1.5707964f));
+  t->push_back(Bool("grouping.convexity.tangent_planes",
+                    SG_METHOD_OPT(grouping.convexity.tangent_planes)));
+  t->push_back(Num("grouping.convexity.tangent_band_m",
+                   SG_METHOD_OPT(grouping.convexity.tangent_band_m), 1e-4f,
+                   1.0f));
+  t->push_back(Num("grouping.convexity.max_tangent_angle_rad",
+                   SG_METHOD_OPT(grouping.convexity.max_tangent_angle_rad),
+                   0.0f, 1.5707964f));
+  t->push_back(Num("grouping.convexity.tangent_tolerance_m",
+                   SG_METHOD_OPT(grouping.convexity.tangent_tolerance_m), 0.0f,
+                   1.0f));
   t->push_back(Num("grouping.coplanarity.max_normal_angle_rad",
                    SG_METHOD_OPT(grouping.coplanarity.max_normal_angle_rad),
                    0.0f, kPi));

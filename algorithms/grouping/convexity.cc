@@ -25,12 +25,25 @@ bool ConvexityOptions::IsValid(std::string* why) const {
     *why = "convexity.outlier_fraction must be in [0, 0.5)";
     return false;
   }
-  if (!(min_section_plane_width_m >= 0.0f) || !std::isfinite(min_section_plane_width_m)) {
+  if (!(min_section_plane_width_m >= 0.0f) ||
+      !std::isfinite(min_section_plane_width_m)) {
     *why = "convexity.min_section_plane_width_m must be a finite distance >= 0";
     return false;
   }
   if (!(min_crease_angle_rad >= 0.0f && min_crease_angle_rad <= 1.5707964f)) {
     *why = "convexity.min_crease_angle_rad must be in [0, pi/2]";
+    return false;
+  }
+  if (!(tangent_band_m > 0.0f) || !std::isfinite(tangent_band_m)) {
+    *why = "convexity.tangent_band_m must be a finite distance > 0";
+    return false;
+  }
+  if (!(tangent_tolerance_m >= 0.0f) || !std::isfinite(tangent_tolerance_m)) {
+    *why = "convexity.tangent_tolerance_m must be a finite distance >= 0";
+    return false;
+  }
+  if (!(max_tangent_angle_rad >= 0.0f && max_tangent_angle_rad <= 1.5707964f)) {
+    *why = "convexity.max_tangent_angle_rad must be in [0, pi/2]";
     return false;
   }
   if (!(min_section_length_m >= 0.0f) || !std::isfinite(min_section_length_m)) {
@@ -67,8 +80,8 @@ Eigen::Vector3f BoundaryDirection(const SurfelGeometry& k,
   // |n_k x n_j| is the sine of the angle between the planes (a fold of a
   // or 180 - a: the same planes).
   if (options.crease_sections && crease.norm() > 1e-3f &&
-      crease.norm() >= std::sin(std::min(options.min_crease_angle_rad,
-                                         1.5707963f))) {
+      crease.norm() >=
+          std::sin(std::min(options.min_crease_angle_rad, 1.5707963f))) {
     return crease.normalized();
   }
   if (contacts.size() >= 2) {
@@ -156,7 +169,8 @@ SectionPoints SplitIntoSections(const SurfelGeometry& s, const Sections& sec,
   // undetermined (it can turn about that line) and d_p against it means
   // nothing, so such sections keep the global plane.
   if (!options.section_planes || !sec.restricted ||
-      sec.length / static_cast<float>(sec.count) < options.min_section_plane_width_m) {
+      sec.length / static_cast<float>(sec.count) <
+          options.min_section_plane_width_m) {
     return out;
   }
   std::vector<Eigen::Vector3f> pts;
@@ -203,6 +217,114 @@ std::optional<Eigen::Vector3f> Farthest(
   return from.points_m[(*buf)[rank].second];
 }
 
+// The point of `points` farthest above/below `plane`, skipping the outlier
+// fraction of the most distant ones (points is not empty).
+Eigen::Vector3f FarthestOf(const std::vector<Eigen::Vector3f>& points,
+                           const LocalPlane& plane, float outlier_fraction) {
+  std::vector<std::pair<float, int>> buf;
+  buf.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    buf.emplace_back(std::abs(plane.SignedDistance(points[i])),
+                     static_cast<int>(i));
+  }
+  const std::size_t rank =
+      static_cast<std::size_t>(outlier_fraction * (buf.size() - 1));
+  std::nth_element(buf.begin(), buf.begin() + rank, buf.end(),
+                   [](const auto& x, const auto& y) {
+                     return x.first > y.first ||
+                            (x.first == y.first && x.second < y.second);
+                   });
+  return points[buf[rank].second];
+}
+
+// Tangent-plane reading (options.tangent_planes), one section: the points
+// of each surfel within tangent_band_m of the section's contacts (`near`, at
+// most 16 of them), their planes (the tangent planes near the line) and the
+// paper's line between the farthest points, as in the whole-surfel test.
+enum class BandLine { kNone, kSmooth, kCreaseOrConcave };
+
+BandLine TestBand(const SurfelGeometry& k, const std::vector<int>& members_k,
+                  const SurfelGeometry& j, const std::vector<int>& members_j,
+                  const std::vector<Eigen::Vector3f>& near,
+                  const ConvexityOptions& options) {
+  const float band2 = options.tangent_band_m * options.tangent_band_m;
+  const auto in_band = [&](const SurfelGeometry& g, const std::vector<int>& m) {
+    std::vector<Eigen::Vector3f> out;
+    for (int i : m) {
+      const Eigen::Vector3f& p = g.points_m[i];
+      for (const Eigen::Vector3f& c : near) {
+        if ((p - c).squaredNorm() <= band2) {
+          out.push_back(p);
+          break;
+        }
+      }
+    }
+    return out;
+  };
+  const std::vector<Eigen::Vector3f> band_k = in_band(k, members_k);
+  const std::vector<Eigen::Vector3f> band_j = in_band(j, members_j);
+  PlaneFit fit_k, fit_j;
+  if (band_k.size() < 10 || band_j.size() < 10 ||
+      !FitPlane(band_k, &fit_k).ok() || !FitPlane(band_j, &fit_j).ok() ||
+      fit_k.quality <= 0.5f || fit_j.quality <= 0.5f) {
+    return BandLine::kNone;
+  }
+  if (fit_k.normal.dot(fit_j.normal) <
+      std::cos(options.max_tangent_angle_rad)) {
+    return BandLine::kCreaseOrConcave;
+  }
+  const LocalPlane plane_k{fit_k.normal, fit_k.offset_m};
+  const LocalPlane plane_j{fit_j.normal, fit_j.offset_m};
+  const Eigen::Vector3f mid =
+      0.5f * (FarthestOf(band_k, plane_j, options.outlier_fraction) +
+              FarthestOf(band_j, plane_k, options.outlier_fraction));
+  const bool concave =
+      plane_j.SignedDistance(mid) > options.tangent_tolerance_m ||
+      plane_k.SignedDistance(mid) > options.tangent_tolerance_m;
+  return concave ? BandLine::kCreaseOrConcave : BandLine::kSmooth;
+}
+
+// True when more than half of the sections give a band line and none of
+// them is a crease or concave: the two surfels continue one smooth surface.
+// (Sections at the ends of a curved boundary often hold too few band points
+// of one surfel, so not all of them are required.)
+bool SmoothContinuation(const SurfelGeometry& k, const SurfelGeometry& j,
+                        std::span<const Eigen::Vector3f> contacts,
+                        const Sections& s, const SectionPoints& in_k,
+                        const SectionPoints& in_j,
+                        const ConvexityOptions& options) {
+  if (!s.restricted) return false;
+  std::vector<std::vector<Eigen::Vector3f>> near(s.count);
+  for (const Eigen::Vector3f& c : contacts) {
+    const int sec = s.Of(c);
+    if (sec >= 0) near[sec].push_back(c);
+  }
+  // At most 16 contacts per section (an even stride) bound the cost; the
+  // band is far wider than their spacing.
+  constexpr std::size_t kMaxContacts = 16;
+  int lines = 0;
+  for (int sec = 0; sec < s.count; ++sec) {
+    std::vector<Eigen::Vector3f> sub;
+    const std::size_t stride =
+        std::max<std::size_t>(1, near[sec].size() / kMaxContacts);
+    for (std::size_t c = 0; c < near[sec].size(); c += stride) {
+      sub.push_back(near[sec][c]);
+    }
+    if (sub.empty()) continue;
+    switch (
+        TestBand(k, in_k.members[sec], j, in_j.members[sec], sub, options)) {
+      case BandLine::kNone:
+        break;
+      case BandLine::kSmooth:
+        ++lines;
+        break;
+      case BandLine::kCreaseOrConcave:
+        return false;
+    }
+  }
+  return 2 * lines > s.count;
+}
+
 }  // namespace
 
 ConvexityResult TestConvexity(const SurfelGeometry& k, const SurfelGeometry& j,
@@ -244,6 +366,11 @@ ConvexityResult TestConvexity(const SurfelGeometry& k, const SurfelGeometry& j,
   result.relation = any_concave  ? ShapeRelation::kConcave
                     : any_convex ? ShapeRelation::kConvex
                                  : ShapeRelation::kFlat;
+  if (any_concave && options.tangent_planes &&
+      SmoothContinuation(k, j, contact_points_m, s, in_k, in_j, options)) {
+    result.relation = ShapeRelation::kFlat;
+    result.smooth_continuation = true;
+  }
   return result;
 }
 

@@ -72,6 +72,31 @@ struct ConvexityOptions {
   // slabs at the contact that miss the surfels' far parts.
   bool crease_sections = true;
   float min_crease_angle_rad = 0.34906584f;  // 20 deg
+  // Curved surfels: the planes as tangent planes at the shared boundary
+  // (a reading of "the s_j plane" for curved surfels; off by default, on in
+  // Table 2's surfelgrasp-variant row). A smooth concave surface cut into
+  // several surfels (the inside of a bowl or pot) is concave between every
+  // two of its pieces when the planes are the surfels' chord planes: the
+  // farthest points lie centimetres above them (d_p 29-55 mm on osd-learn's
+  // bowls). With tangent_planes, a pair the whole-surfel test calls concave
+  // is re-tested in each section with only the points within tangent_band_m
+  // (3D) of that section's contacts: their planes are the surfels' tangent
+  // planes near the line and the line joins the farthest band points. The
+  // pair merges (as a flat pair, not a convex relation) when more than half
+  // of the sections give such a line and in every one of them the two band
+  // planes are within max_tangent_angle_rad (no crease: the surface goes on
+  // smoothly) and d_p <= tangent_tolerance_m for both. Over a band of width
+  // w a surface of radius r folds by ~w / r, a crease by its full angle: the
+  // concave creases between objects on osd-learn (box on table, box on box,
+  // pot wall on its bottom) are 60-95 deg and stay cut.
+  bool tangent_planes = false;
+  float tangent_band_m = 0.015f;              // w, metres
+  float max_tangent_angle_rad = 0.78539816f;  // 45 deg
+  // d_p bound of the band lines, metres: 2 tau, as the band planes are
+  // fitted to strips of ~1.5 cm whose tilt the depth noise moves by a few
+  // degrees (measured on osd-learn; with tau the bowls' band lines are
+  // 4-9 mm).
+  float tangent_tolerance_m = 0.008f;
 
   bool IsValid(std::string* why) const;
 };
@@ -87,8 +112,13 @@ const char* ShapeRelationName(ShapeRelation relation);
 struct ConvexityResult {
   ShapeRelation relation = ShapeRelation::kUndetermined;
   int lines_tested = 0;
-  // Largest midpoint distance d_p over all lines and both planes, metres.
+  // Largest midpoint distance d_p over all lines and both planes, metres
+  // (of the whole-surfel test).
   float max_dp_m = 0.0f;
+  // tangent_planes: the whole-surfel test said concave, the tangent-plane
+  // test in the bands along the boundary found a smooth continuation
+  // (relation is then kFlat).
+  bool smooth_continuation = false;
 };
 
 // Tests s_k against s_j. `contact_points_m` are the 3D points of the shared

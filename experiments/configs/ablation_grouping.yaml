@@ -1,7 +1,9 @@
 # Ablation of the grouping criteria of Sec. 3.2: the co-planarity merge
 # (CGAL plane fits) on (the paper) and off (convexity only), and the
 # normal-mode split of two-pass segments (not in the paper; off by default),
-# scored by OSD object precision / recall at both levels.
+# and the tangent-plane reading of the convexity test for curved surfels
+# (grouping.convexity.tangent_planes, off by default), scored by OSD object
+# precision / recall at both levels.
 name: ablation_grouping
 description: "Ablation: grouping with and without the co-planarity criterion on OSD (mOSD learn)"
 datasets:
@@ -18,4 +20,9 @@ methods:
   - name: surfelgrasp
     label: surfelgrasp-normal-split
     set: {run_grasping: false, surfels.normal_split.enabled: true}
+  - name: surfelgrasp
+    label: surfelgrasp-tangent-planes
+    set: {run_grasping: false}
+    sweep:
+      grouping.convexity.tangent_planes: [false, true]
 metrics: [osd_precision_recall]

@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "algorithms/grouping/adjacency_graph.h"
+#include "algorithms/grouping/object_grouping.h"
+#include "datasets/synthetic/objects.h"
+#include "datasets/synthetic/test_scenes.h"
 #include "tests/algorithms/grouping/synthetic_scene.h"
 
 namespace sg {
@@ -187,7 +193,8 @@ TEST(ConvexityTest, FacesOfStackedBoxesTouchingAtACornerAreNotConvex) {
   int table;
   testing::SceneBuilder b = Table(&table);
   const int lower = b.AddBox({0.0f, 0.05f, 0.05f}, {0.20f, 0.16f, 0.10f}, 0.0f);
-  const int upper = b.AddBox({0.02f, 0.02f, 0.14f}, {0.16f, 0.12f, 0.08f}, 0.6f);
+  const int upper =
+      b.AddBox({0.02f, 0.02f, 0.14f}, {0.16f, 0.12f, 0.08f}, 0.6f);
   const Prepared p = Prepare(b, 0.0015f);
   const Label front = p.scene.SurfelsOf(lower, 2).front();
   ConvexityOptions old;
@@ -211,6 +218,135 @@ TEST(ConvexityTest, FacesOfStackedBoxesTouchingAtACornerAreNotConvex) {
   // Faces of one box still meet along their crease: convex.
   const Label top = p.scene.SurfelsOf(lower, 5).front();
   EXPECT_EQ(p.Test(top, front).relation, ShapeRelation::kConvex);
+}
+
+// A bowl (synth::MakeBowl, radius 8 cm) on the table, seen from 50 deg
+// above at 1 m, so that its inside is visible; the inside patch is cut into
+// three surfels by image columns, as the surfel stage cuts osd-learn's
+// bowls (learn35: four pieces, every pair concave by 29-41 mm). Labels:
+// 1 table, 2 outer wall and rim, 3-5 the inside pieces left to right.
+struct BowlPieces {
+  Frame frame;
+  SegmentationResult seg;
+  std::vector<SurfelGeometry> geometry;
+  AdjacencyGraph graph;
+
+  ConvexityResult Test(Label a, Label b, const ConvexityOptions& o) const {
+    const int e = graph.Find(a, b);
+    EXPECT_GE(e, 0) << a << "-" << b << " not adjacent";
+    std::vector<Eigen::Vector3f> contacts;
+    if (e >= 0) {
+      for (std::uint32_t i : graph.edges[e].contact_pixels) {
+        contacts.push_back(frame.points[i]);
+      }
+    }
+    return TestConvexity(geometry[a - 1], geometry[b - 1], contacts, o);
+  }
+};
+
+BowlPieces MakeBowlPieces(bool kinect_noise) {
+  synth::TestSceneOptions o;
+  if (kinect_noise) {
+    o.sensor_model = synth::SensorModelOptions();
+    o.seed = 3;
+  }
+  synth::Scene scene = synth::CylinderOnTableScene(o);
+  scene.objects = {synth::MakeBowl(0.08, synth::Material())};
+  BowlPieces b;
+  b.frame = synth::RenderTestScene(scene, o);
+  const LabelImage& patches = *b.frame.ground_truth.patch_labels;
+  const Label inside = synth::PatchLabel(scene, 0, 0, 1);
+  int u0 = b.frame.width, u1 = -1;
+  for (std::size_t i = 0; i < patches.data().size(); ++i) {
+    if (patches.data()[i] != inside) continue;
+    const int u = static_cast<int>(i % b.frame.width);
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+  }
+  LabelImage labels(b.frame.width, b.frame.height);
+  for (std::size_t i = 0; i < patches.data().size(); ++i) {
+    const Label p = patches.data()[i];
+    if (p == kUnlabeled || !Frame::IsValidPoint(b.frame.points[i])) continue;
+    const int u = static_cast<int>(i % b.frame.width);
+    labels.data()[i] = p == synth::kTablePatchLabel ? 1
+                       : p == inside
+                           ? 3 + std::min(2, 3 * (u - u0) / (u1 - u0 + 1))
+                           : 2;
+  }
+  b.seg.surfel_labels = labels;
+  EXPECT_TRUE(
+      ComputeSurfelStats(b.frame, labels, nullptr, &b.seg.surfels).ok());
+  EXPECT_EQ(b.seg.surfels.size(), 5u);
+  EXPECT_TRUE(
+      GatherSurfelGeometry(b.frame, labels, b.seg.surfels, 1024, &b.geometry)
+          .ok());
+  EXPECT_TRUE(
+      BuildAdjacencyGraph(b.frame, labels, AdjacencyOptions(), &b.graph).ok());
+  return b;
+}
+
+TEST(ConvexityTest, PiecesOfABowlsInsideJoinOnlyWithTangentPlanes) {
+  ConvexityOptions tangent;
+  tangent.tangent_planes = true;
+  for (bool noise : {false, true}) {
+    SCOPED_TRACE(noise ? "Kinect sensor model" : "exact");
+    const BowlPieces b = MakeBowlPieces(noise);
+    for (auto [x, y] : {std::pair<Label, Label>{3, 4}, {4, 5}}) {
+      // The whole-surfel (chord) planes: a concave surface is concave.
+      const ConvexityResult chord = b.Test(x, y, ConvexityOptions());
+      EXPECT_EQ(chord.relation, ShapeRelation::kConcave) << x << "-" << y;
+      EXPECT_GT(chord.max_dp_m, 0.01f);
+      // Their tangent planes at the boundary: one smooth surface.
+      const ConvexityResult smooth = b.Test(x, y, tangent);
+      EXPECT_EQ(smooth.relation, ShapeRelation::kFlat) << x << "-" << y;
+      EXPECT_TRUE(smooth.smooth_continuation);
+    }
+    // The whole method's grouping: one hypothesis for the inside with the
+    // option, three without.
+    for (bool on : {false, true}) {
+      GroupingOptions g;
+      g.convexity.tangent_planes = on;
+      SegmentationResult seg = b.seg;
+      ASSERT_TRUE(GroupSurfels(b.frame, g, &seg).ok());
+      std::set<Label> inside;
+      for (std::size_t i = 0; i < seg.surfel_labels.data().size(); ++i) {
+        if (seg.surfel_labels.data()[i] >= 3) {
+          inside.insert(seg.object_labels.data()[i]);
+        }
+      }
+      EXPECT_EQ(inside.size(), on ? 1u : 3u);
+    }
+  }
+}
+
+TEST(ConvexityTest, TangentPlanesKeepCreasesBetweenObjects) {
+  ConvexityOptions tangent;
+  tangent.tangent_planes = true;
+  int table;
+  testing::SceneBuilder b = Table(&table);
+  const int box = b.AddBox({0.0f, 0.05f, 0.06f}, {0.16f, 0.10f, 0.12f}, 0.5f);
+  const int upper = b.AddBox({0.0f, 0.05f, 0.16f}, {0.08f, 0.06f, 0.08f}, 0.9f);
+  for (float noise : {0.0f, 0.0015f}) {
+    const Prepared p = Prepare(b, noise);
+    const Label t = p.scene.SurfelsOf(table, 0).front();
+    const Label top = p.scene.SurfelsOf(box, 5).front();
+    const Label front = p.scene.SurfelsOf(box, 2).front();
+    // The table's crease with the box and the box top's with the upper
+    // box's faces stay concave; the box's own edge stays convex.
+    EXPECT_EQ(p.Test(t, front, tangent).relation, ShapeRelation::kConcave);
+    int tested = 0;
+    for (int face : {0, 1, 2, 3}) {
+      for (Label side : p.scene.SurfelsOf(upper, face)) {
+        if (p.graph.Find(top, side) < 0) continue;
+        if (p.geometry[side - 1].valid_point_count < 100) continue;
+        EXPECT_EQ(p.Test(top, side, tangent).relation, ShapeRelation::kConcave)
+            << "upper face " << face;
+        ++tested;
+      }
+    }
+    EXPECT_GE(tested, 2) << "two side faces of the upper box are seen";
+    EXPECT_EQ(p.Test(top, front, tangent).relation, ShapeRelation::kConvex);
+  }
 }
 
 TEST(ConvexityTest, WithoutPlaneIsUndetermined) {
@@ -237,6 +373,15 @@ TEST(ConvexityTest, OptionValidation) {
   EXPECT_FALSE(o.IsValid(&why));
   o = ConvexityOptions();
   o.min_crease_angle_rad = -0.1f;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = ConvexityOptions();
+  o.tangent_band_m = 0.0f;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = ConvexityOptions();
+  o.max_tangent_angle_rad = 2.0f;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = ConvexityOptions();
+  o.tangent_tolerance_m = -0.001f;
   EXPECT_FALSE(o.IsValid(&why));
 }
 
