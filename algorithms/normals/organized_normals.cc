@@ -2,333 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <utility>
 #include <vector>
 
-#include "algorithms/core/simd_clones.h"
+#include "algorithms/normals/normal_rows.h"
 
 namespace sg {
 namespace {
 
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr int kMaxHalfWindowPx = 50;  // bound of NormalOptions::max_half_window_px
-
-// Zeroth, first and second moments of the valid points of a region. Sums are
-// double: over a 640x480 frame, float loses the millimetre differences the
-// covariance of a small window depends on (the integral of x^2 reaches
-// ~1e3 m^2 while a window's scatter is ~1e-6 m^2).
-// Channels N, X, Y, Z | XX, XY, XZ, YY | YZ, ZZ as 4-, 4- and 2-wide
-// vectors: one AVX2 op each in the AVX2 clones (two SSE2 ops otherwise).
-// Per channel the operations and their order are those of a scalar loop, so
-// every clone gives the same bits. The vector types are 8-byte aligned so
-// Moments packs to 80 bytes.
-typedef double Double4 __attribute__((vector_size(32), aligned(8)));
-typedef double Double2 __attribute__((vector_size(16), aligned(8)));
-struct Moments {
-  Double4 first;   // N, X, Y, Z
-  Double4 second;  // XX, XY, XZ, YY
-  Double2 third;   // YZ, ZZ
-};
-static_assert(sizeof(Moments) == 10 * sizeof(double));
-
-// Integral row r (sums over pixel rows < r, columns < c at index c) from
-// pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
-// Beside the moments, an integral of the depth-discontinuity mask tells
-// whether a window holds an edge pixel. An invalid point adds zeros.
-SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
-    const Moments* __restrict above, Moments* __restrict cur,
-    const std::int32_t* __restrict edge_above, std::int32_t* __restrict edge_cur) {
-  cur[0] = Moments{}, edge_cur[0] = 0;
-  Double4 r0 = {}, r1 = {};
-  Double2 r2 = {};
-  std::int32_t edge_row = 0;
-  for (int u = 0; u < w; ++u) {
-    const Eigen::Vector3f& q = p[u];
-    // One non-finite x or y would poison every later sum of the integral.
-    const bool valid = Frame::IsValidPoint(q);
-    const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
-    r0 += Double4{valid ? 1.0 : 0.0, x, y, z};
-    r1 += Double4{x * x, x * y, x * z, y * y};
-    r2 += Double2{y * z, z * z};
-    cur[u + 1].first = r0 + above[u + 1].first;
-    cur[u + 1].second = r1 + above[u + 1].second;
-    cur[u + 1].third = r2 + above[u + 1].third;
-    edge_row += e[u];
-    edge_cur[u + 1] = edge_row + edge_above[u + 1];
-  }
-}
-
-// The integral rows (see BuildIntegralRow) kept in a ring of
-// 2 * max_half + 2 rows: the windows of output row v need integral rows
-// v - half and v + half + 1 only, so the ring covers every window of row v
-// once rows up to v + max_half + 1 are built. It stays in cache, unlike a
-// full 25 MB integral image of ten double channels.
-class IntegralRows {
- public:
-  IntegralRows(const Frame& frame, const std::uint8_t* edge, int max_half)
-      : frame_(frame), edge_(edge), stride_(frame.width + 1), ring_(2 * max_half + 2) {
-    const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
-    // Per-thread buffers reused across frames: no allocation per call.
-    thread_local std::vector<Moments> moments;
-    thread_local std::vector<std::int32_t> edges;
-    moments.resize(std::max(moments.size(), cells));
-    edges.resize(std::max(edges.size(), cells));
-    moments_ = moments.data(), edges_ = edges.data();
-    std::fill(moments_, moments_ + stride_, Moments{});  // integral row 0
-    std::fill(edges_, edges_ + stride_, 0);
-  }
-
-  // Builds integral rows up to `row` (inclusive, <= height).
-  void BuildUpTo(int row) {
-    for (; built_ < row; ++built_) {
-      const int r = built_ + 1;
-      const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
-      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, edge_ + pixel0,
-                       MomentRow(r - 1), MomentRow(r), EdgeRow(r - 1), EdgeRow(r));
-    }
-  }
-  // Integral row r (must be in the ring).
-  Moments* MomentRow(int r) const { return moments_ + Offset(r); }
-  std::int32_t* EdgeRow(int r) const { return edges_ + Offset(r); }
-
- private:
-  std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
-
-  const Frame& frame_;
-  const std::uint8_t* edge_;
-  int stride_, ring_;
-  Moments* moments_;
-  std::int32_t* edges_;
-  int built_ = 0;
-};
-
-// Everything one output row v needs: for each half-size h the integral rows
-// bounding the window rows [max(0, v - h), min(height - 1, v + h)].
-struct RowWindows {
-  int width = 0;
-  int min_half = 1, max_half = 1;
-  float radius_px_at_1m = 0;
-  // min_count[h]: a window of half-size h needs more than this many valid
-  // points, max(3, min_valid_fraction * (2h + 1)^2) (double, as compared).
-  double min_count[kMaxHalfWindowPx + 1];
-  const Moments* top[kMaxHalfWindowPx + 1];
-  const Moments* bottom[kMaxHalfWindowPx + 1];
-  const std::int32_t* edge_top[kMaxHalfWindowPx + 1];
-  const std::int32_t* edge_bottom[kMaxHalfWindowPx + 1];
-};
-
-// Per-row scratch, one array per quantity so the eigenvector step runs
-// over contiguous arrays and vectorises across the pixels of the row: the
-// window covariance (a b c / b d e / c e f) and whether the pixel has a
-// clean, dense window.
-struct RowScratch {
-  std::vector<float> cov;          // 6 arrays of `width`: a, b, c, d, e, f
-  std::vector<float> has_window;   // 0/1 as float: mixing bytes and floats stops GCC
-  std::vector<float> normal;       // 3 arrays of `width`: x, y, z (NaN: no normal)
-  std::vector<std::int32_t> half;  // depth-dependent half-size, 0: invalid point
-  void Resize(int w) {
-    cov.resize(6 * static_cast<std::size_t>(w));
-    has_window.resize(w);
-    normal.resize(3 * static_cast<std::size_t>(w));
-    half.resize(w);
-  }
-};
-
-// Pass 0 of an output row, vectorised across pixels: the depth-dependent
-// half-size round(radius_px_at_1m / z) clamped to [min_half, max_half]
-// (round-half-up of a positive value, = lround here, without a libm call),
-// 0 where the point is invalid. The clamp is done in float before the
-// conversion (the same integer for every finite quotient, and no
-// out-of-range conversion for a depth near 0).
-SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radius_px_at_1m,
-                                 int min_half, int max_half, std::int32_t* __restrict half) {
-  const float lo = static_cast<float>(min_half), hi = static_cast<float>(max_half);
-  for (int u = 0; u < w; ++u) {
-    const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
-    // Frame::IsValidPoint without the short-circuit, so it vectorises.
-    const int valid = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
-    const float q = std::min(std::max(radius_px_at_1m / z + 0.5f, lo), hi);
-    half[u] = valid != 0 ? static_cast<std::int32_t>(q) : 0;
-  }
-}
-
-// Pass 1 of an output row (scalar: each pixel has its own window): the
-// half-size of pass 0, shrunk until the window holds no discontinuity
-// pixel, hence neither side of any jump (the chessboard distance to the
-// nearest edge pixel minus one); then the moments of a clean window with
-// enough valid points and their covariance, into the SoA covariance
-// arrays (only for pixels with a window; pass 2 masks the stale values of
-// the others with has_window). Pixels with no clean window at
-// the smallest half-size are marked pending (filled from a neighbour
-// later) and appended to `todo` (raster order); every pending flag of the
-// row is written.
-SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row,
-                               std::uint8_t* __restrict pending, RowScratch* s,
-                               std::vector<std::size_t>* todo) {
-  const int w = g.width;
-  const std::ptrdiff_t stride = w;
-  float* __restrict cov = s->cov.data();
-  float* __restrict has = s->has_window.data();
-  const std::int32_t* __restrict halves = s->half.data();
-  for (int u = 0; u < w; ++u) {
-    has[u] = 0.0f, pending[u] = 0;
-    int half = halves[u];
-    if (half == 0) continue;  // invalid point
-    int u0, u1;
-    for (;; --half) {
-      u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-      if (half < g.min_half) break;
-      const std::int32_t *t = g.edge_top[half], *b = g.edge_bottom[half];
-      if (b[u1 + 1] - b[u0] - t[u1 + 1] + t[u0] == 0) break;
-    }
-    if (half < g.min_half) {
-      pending[u] = 1;
-      todo->push_back(row + u);
-      continue;
-    }
-    // Box sum of the window, ((d - b) - c) + a per channel.
-    const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
-                  &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
-    const Double4 m0 = ((d.first - b.first) - c.first) + a.first;
-    if (m0[0] < g.min_count[half]) continue;
-    const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
-    const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
-    // The covariance (double for the subtraction, the result float), lane
-    // by lane: mean = {-, mx, my, mz}; XX, XY, XZ, YY and YZ, ZZ minus the
-    // products of the means' lanes (x*x, x*y, x*z, y*y; y*z, z*z).
-    const double inv = 1.0 / m0[0];
-    const Double4 mean = m0 * inv;
-    const Double4 c1 = m1 * inv - __builtin_shufflevector(mean, mean, 1, 1, 1, 2) *
-                                      __builtin_shufflevector(mean, mean, 1, 2, 3, 2);
-    const Double2 c2 = m2 * inv - __builtin_shufflevector(mean, mean, 2, 3) *
-                                      __builtin_shufflevector(mean, mean, 3, 3);
-    float* __restrict out = cov + u;
-    out[0] = static_cast<float>(c1[0]), out[stride] = static_cast<float>(c1[1]);
-    out[2 * stride] = static_cast<float>(c1[2]), out[3 * stride] = static_cast<float>(c1[3]);
-    out[4 * stride] = static_cast<float>(c2[0]), out[5 * stride] = static_cast<float>(c2[1]);
-    has[u] = 1.0f;
-  }
-}
-
-// Pass 2 of an output row, over contiguous arrays (vectorised across
-// pixels; no branch, every pixel computed, NaN where the window is missing
-// or line-like): the normal is the smallest-eigenvalue eigenvector of the window
-// covariance. The adjugate of a symmetric PSD matrix has the same
-// eigenvectors with eigenvalues l2*l3 >= l1*l3 >= l1*l2, so its largest
-// column approximates the normal and a power step refines it (the error
-// shrinks by l1 / l2): several times cheaper than a 3x3 eigendecomposition
-// and exact for a plane. Normals are turned towards the camera.
-// (Every array is a parameter of its own: GCC vectorises this loop only when
-// it sees each one as a distinct restrict pointer. The AoS output is written
-// by the caller: interleaved stores stop the vectorisation.)
-SG_SIMD_CLONES void RowNormals(
-    int w, const float* __restrict cov_a, const float* __restrict cov_b,
-    const float* __restrict cov_c, const float* __restrict cov_d,
-    const float* __restrict cov_e, const float* __restrict cov_f,
-    const float* __restrict has, const float* __restrict xyz, float* __restrict out_x,
-    float* __restrict out_y, float* __restrict out_z, float* __restrict out_curvature) {
-  // Sums of three terms are associated as Eigen's unrolled reductions
-  // (x + (y + z)), the form this code had before it was vectorised.
-  for (int u = 0; u < w; ++u) {
-    const float a = cov_a[u], b = cov_b[u], c = cov_c[u], d = cov_d[u], e = cov_e[u],
-                f = cov_f[u];
-    // Adjugate (symmetric): columns (A00 A01 A02), (A01 A11 A12), (A02 A12 A22).
-    const float a00 = d * f - e * e, a01 = c * e - b * f, a02 = b * e - c * d;
-    const float a11 = a * f - c * c, a12 = b * c - a * e, a22 = a * d - b * b;
-    const float s0 = a00 * a00 + (a01 * a01 + a02 * a02);
-    const float s1 = a01 * a01 + (a11 * a11 + a12 * a12);
-    const float s2 = a02 * a02 + (a12 * a12 + a22 * a22);
-    // The largest column (the first of equal ones), as selects.
-    const bool take1 = s1 > s0;
-    const float best01 = take1 ? s1 : s0;
-    const bool take2 = s2 > best01;
-    const float best = take2 ? s2 : best01;
-    float x = take2 ? a02 : (take1 ? a01 : a00);
-    float y = take2 ? a12 : (take1 ? a11 : a01);
-    float z = take2 ? a22 : (take1 ? a12 : a02);
-    const float trace = (a + d) + f;
-    // l2 * l3 << trace^2 means a rank-1 (line-like) scatter.
-    const bool line_like = !(best > 1e-12f * (trace * trace) * (trace * trace));
-    const float scale = 1.0f / std::sqrt(best);
-    x *= scale, y *= scale, z *= scale;
-    float nx = a00 * x + (a01 * y + a02 * z);  // one power step
-    float ny = a01 * x + (a11 * y + a12 * z);
-    float nz = a02 * x + (a12 * y + a22 * z);
-    const float norm = 1.0f / std::sqrt(nx * nx + (ny * ny + nz * nz));
-    nx *= norm, ny *= norm, nz *= norm;
-    const float cx = a * nx + (b * ny + c * nz), cy = b * nx + (d * ny + e * nz),
-                cz = c * nx + (e * ny + f * nz);
-    const float rayleigh = (nx * cx + (ny * cy + nz * cz)) / trace;
-    const float curvature = trace > 0 ? rayleigh : 0.0f;
-    const float px = xyz[3 * u], py = xyz[3 * u + 1], pz = xyz[3 * u + 2];
-    const float flip = (nx * px + (ny * py + nz * pz)) > 0 ? -1.0f : 1.0f;
-    const bool keep = !line_like && has[u] != 0.0f;
-    out_x[u] = keep ? nx * flip : kNaN;
-    out_y[u] = keep ? ny * flip : kNaN;
-    out_z[u] = keep ? nz * flip : kNaN;
-    out_curvature[u] = keep ? curvature : kNaN;
-  }
-}
-
-// The row's SoA normals into the AoS output (x0 y0 z0 x1 ...): a separate
-// clone, since GCC vectorises the interleaving stores (with permutes) only
-// in a loop of their own.
-SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float* __restrict y,
-                                  const float* __restrict z, float* __restrict xyz) {
-  for (int u = 0; u < w; ++u) xyz[3 * u] = x[u], xyz[3 * u + 1] = y[u], xyz[3 * u + 2] = z[u];
-}
-
-// 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
-// discontinuity; false when either depth is NaN (the comparison fails).
-inline std::uint8_t Jump(float zi, float zj, float factor) {
-  return std::fabs(zi - zj) > factor * std::min(zi, zj);
-}
-
-// Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
-// down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
-// over the depths (stride 3 in the xyz array) so it vectorises.
-SG_SIMD_CLONES void RowJumps(
-    int w, const float* __restrict xyz, const float* __restrict below, float factor,
-    std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
-  for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);
-  right[w - 1] = 0;
-  if (below == nullptr) {
-    for (int u = 0; u < w; ++u) down[u] = 0;
-    return;
-  }
-  for (int u = 0; u < w; ++u) down[u] = Jump(xyz[3 * u + 2], below[3 * u + 2], factor);
-}
-
-// 1 at both pixels of every 4-neighbour pair across a depth discontinuity:
-// pixel (u, v) is an edge pixel when any of its four pairs jumps.
-void EdgeMask(const Frame& frame, float factor, std::vector<std::uint8_t>* edge) {
-  const int w = frame.width, h = frame.height;
-  edge->resize(frame.size());
-  thread_local std::vector<std::uint8_t> jumps;
-  jumps.assign(3 * static_cast<std::size_t>(w), 0);
-  std::uint8_t *right = jumps.data(), *down = right + w, *up = down + w;  // up: row above's down
-  const float* xyz = frame.points.data()->data();
-  for (int v = 0; v < h; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    RowJumps(w, xyz + 3 * row, v + 1 < h ? xyz + 3 * (row + w) : nullptr, factor, right, down);
-    std::uint8_t* e = edge->data() + row;
-    e[0] = right[0] | down[0] | up[0];
-    for (int u = 1; u < w; ++u) e[u] = right[u] | right[u - 1] | down[u] | up[u];
-    std::swap(down, up);
-  }
-}
-
 // Pixels next to a discontinuity have no clean window; they copy the normal
 // of the 8-neighbour on their own side of the edge (smallest depth change),
-// wave by wave, so the normal field reaches up to the edge. Only the pending
+// wave by wave, so the normal field reaches up to the edge. Only the waiting
 // pixels are visited, so the cost is proportional to the edge length.
-// `todo` holds the pending pixels in raster order.
+// `todo` holds them in raster order. A waiting pixel's normal is NaN until
+// it is filled, and every copy is of a valid normal, so "still waiting" and
+// "no normal yet" are the same test on `todo`'s pixels, and a neighbour
+// without a normal (waiting or none at all) is never a source.
 void FillNearEdges(const Frame& frame, float factor, int waves,
-                   std::vector<std::uint8_t>* pending, std::vector<std::size_t>* todo_list,
-                   NormalImage* out) {
+                   std::vector<std::size_t>* todo_list, NormalImage* out) {
   const int w = frame.width, h = frame.height;
   std::vector<std::size_t>& todo = *todo_list;
   thread_local std::vector<std::pair<std::size_t, std::size_t>> copies;
@@ -344,7 +35,7 @@ void FillNearEdges(const Frame& frame, float factor, int waves,
           const int uu = u + du, vv = v + dv;
           if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
           const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
-          if ((*pending)[j] || !out->IsValid(j)) continue;
+          if (!out->IsValid(j)) continue;
           const float dz = std::fabs(frame.points[j].z() - zi);
           if (dz <= best_dz) best_dz = dz, best = j;
         }
@@ -355,9 +46,8 @@ void FillNearEdges(const Frame& frame, float factor, int waves,
     for (const auto& [i, j] : copies) {
       out->normals[i] = out->normals[j];
       out->curvature[i] = out->curvature[j];
-      (*pending)[i] = 0;
     }
-    std::erase_if(todo, [&](std::size_t i) { return !(*pending)[i]; });
+    std::erase_if(todo, [&](std::size_t i) { return out->IsValid(i); });
   }
 }
 
@@ -370,7 +60,8 @@ bool NormalOptions::IsValid(std::string* why) const {
   };
   if (!(support_radius_m > 0)) return fail("normals.support_radius_m must be > 0");
   if (min_half_window_px < 1) return fail("normals.min_half_window_px must be >= 1");
-  if (max_half_window_px < min_half_window_px || max_half_window_px > kMaxHalfWindowPx)
+  if (max_half_window_px < min_half_window_px ||
+      max_half_window_px > normals_detail::kMaxHalfWindowPx)
     return fail("normals.max_half_window_px must be in [min_half_window_px, 50]");
   if (!(max_depth_change_factor > 0))
     return fail("normals.max_depth_change_factor must be > 0");
@@ -393,51 +84,17 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
     return InvalidArgumentError("frame '" + frame.id +
                                 "' is empty or its sizes disagree");
   }
-  const int w = frame.width, h = frame.height;
   const std::size_t n = frame.size();
-  out->width = w;
-  out->height = h;
+  out->width = frame.width;
+  out->height = frame.height;
   // Every pixel is written below (NaN where there is no normal).
   out->normals.resize(n);
   out->curvature.resize(n);
-
-  thread_local std::vector<std::uint8_t> edge, pending;
-  thread_local std::vector<std::size_t> todo;
-  thread_local RowScratch scratch;
-  EdgeMask(frame, options.max_depth_change_factor, &edge);
-  pending.resize(n);  // every flag is written by WindowSums
-  todo.clear();
-  scratch.Resize(w);
-  IntegralRows integral(frame, edge.data(), options.max_half_window_px);
-  RowWindows g;
-  g.width = w;
-  g.min_half = options.min_half_window_px, g.max_half = options.max_half_window_px;
-  g.radius_px_at_1m = options.support_radius_m * frame.intrinsics.fx_px;
-  for (int half = 0; half <= g.max_half; ++half) {
-    const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
-    g.min_count[half] = std::max(3.0, options.min_valid_fraction * area);
-  }
-  for (int v = 0; v < h; ++v) {
-    integral.BuildUpTo(std::min(h, v + g.max_half + 1));
-    for (int half = 0; half <= g.max_half; ++half) {
-      const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
-      g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
-      g.edge_top[half] = integral.EdgeRow(v0), g.edge_bottom[half] = integral.EdgeRow(v1 + 1);
-    }
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    const Eigen::Vector3f* p = frame.points.data() + row;
-    static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
-    RowHalfSizes(w, p->data(), g.radius_px_at_1m, g.min_half, g.max_half, scratch.half.data());
-    WindowSums(g, row, pending.data() + row, &scratch, &todo);
-    const float* cov = scratch.cov.data();
-    float* nx = scratch.normal.data();
-    RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w,
-               scratch.has_window.data(), p->data(), nx, nx + w, nx + 2 * w,
-               out->curvature.data() + row);
-    InterleaveRow(w, nx, nx + w, nx + 2 * w, out->normals[row].data());
-  }
-  FillNearEdges(frame, options.max_depth_change_factor,
-                options.max_half_window_px + 1, &pending, &todo, out);
+  thread_local std::vector<std::size_t> near_edge;
+  near_edge.clear();
+  normals_detail::EstimateRowNormals(frame, options, out, &near_edge);
+  FillNearEdges(frame, options.max_depth_change_factor, options.max_half_window_px + 1,
+                &near_edge, out);
   return Status::Ok();
 }
 

@@ -1,5 +1,6 @@
 sg_add_test(normals_tests
   SOURCES
+    normal_windows_test.cc
     organized_normals_test.cc
     pcl_agreement_test.cc
   LIBS sg::algorithms sg::datasets ${PCL_LIBRARIES})
