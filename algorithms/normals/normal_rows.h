@@ -3,10 +3,11 @@
 // per output row, the window covariances (normal_windows.cc: depth
 // discontinuities, integral rows of the moments, depth-dependent box sums)
 // and then the normals from them (normal_eigen.cc). Nothing frame-sized is
-// kept but the outputs and the list of pixels left for FillNearEdges.
+// kept but the outputs and the list of pixels left for NearEdgeFill.
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "algorithms/core/frame.h"
@@ -17,13 +18,50 @@ namespace sg::normals_detail {
 // Bound of NormalOptions::max_half_window_px (sizes the per-row tables).
 inline constexpr int kMaxHalfWindowPx = 50;
 
+// Pixels next to a discontinuity have no clean window; they copy the normal
+// of the 8-neighbour on their own side of the edge (smallest depth change,
+// within max_depth_change_factor * z), wave by wave, so the normal field
+// reaches up to the edge. Each wave reads the state the previous one left
+// (all of a wave's copies are made after its scan). A waiting pixel's
+// normal is NaN until it is filled and every copy is of a valid normal, so
+// "still waiting" and "no normal yet" are the same test. The first wave runs
+// one row behind the row pass, while the rows' normals and points are in
+// cache (the scan of row v - 1 once row v has its normals; row v - 2's
+// copies made after it, since rows v - 3 and v - 1 are scanned by then);
+// the later waves, over the few pixels left, run after the last row
+// (organized_normals.cc).
+class NearEdgeFill {
+ public:
+  NearEdgeFill(const Frame& frame, float depth_change_factor, NormalImage* out);
+  // The row pass appends the waiting pixels here, in raster order.
+  std::vector<std::size_t>* Waiting() { return &todo_; }
+  // Rows 0..v have their normals from the row pass (call for v = 0, 1, ...).
+  void RowDone(int v);
+  // After the last row: the rest of the first wave, then waves 2..`waves`.
+  void Finish(int waves);
+
+ private:
+  // The source of waiting pixel i's copy in the present state, i if none.
+  std::size_t Source(std::size_t i) const;
+  void Apply(std::vector<std::pair<std::size_t, std::size_t>>* copies);
+
+  const Frame& frame_;
+  float factor_;
+  NormalImage* out_;
+  std::vector<std::size_t>& todo_;
+  // Copies of the first wave not yet made (rows v - 2 and v - 1).
+  std::vector<std::pair<std::size_t, std::size_t>>& previous_;
+  std::vector<std::pair<std::size_t, std::size_t>>& current_;
+  std::size_t scanned_ = 0;  // todo_[0, scanned_) had their first-wave scan
+};
+
 // Writes every pixel's normal and curvature into `out` (sized by the
-// caller; NaN where there is no normal) and appends, in raster order, the
-// valid pixels whose window could not be kept clean of depth
-// discontinuities even at the smallest half-size (their normal is NaN here;
-// FillNearEdges copies one from a neighbour). Options must be valid.
+// caller; NaN where there is no normal) and hands the valid pixels whose
+// window could not be kept clean of depth discontinuities even at the
+// smallest half-size to `fill` (their normal is NaN here), calling its
+// RowDone after each row. Options must be valid.
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
-                        std::vector<std::size_t>* near_edge);
+                        NearEdgeFill* fill);
 
 // The normals of one row of `w` pixels from its window covariances: `cov`
 // holds 6 arrays of `w` floats (a = xx, b = xy, c = xz, d = yy, e = yz,

@@ -204,7 +204,7 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 // arrays (only for pixels with a window; pass 2 masks the stale values of
 // the others with has_window). Pixels with no clean window at
 // the smallest half-size are appended to `near_edge` (raster order; their
-// normal is NaN until FillNearEdges copies one from a neighbour).
+// normal is NaN until NearEdgeFill copies one from a neighbour).
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
                                std::vector<std::size_t>* near_edge) {
   const int w = g.width;
@@ -254,7 +254,7 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
 }  // namespace
 
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
-                        std::vector<std::size_t>* near_edge) {
+                        NearEdgeFill* fill) {
   const int w = frame.width, h = frame.height;
   thread_local RowScratch scratch;
   scratch.Resize(w);
@@ -278,10 +278,11 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     const float* xyz = frame.points[row].data();
     RowHalfSizes(w, xyz, g.radius_px_at_1m, g.min_half, g.max_half, scratch.half.data());
-    WindowSums(g, row, &scratch, near_edge);
+    WindowSums(g, row, &scratch, fill->Waiting());
     RowNormalsFromCovariance(w, scratch.cov.data(), scratch.has_window.data(), xyz,
                              scratch.normal.data(), out->normals[row].data(),
                              out->curvature.data() + row);
+    fill->RowDone(v);
   }
 }
 

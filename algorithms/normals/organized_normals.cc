@@ -10,46 +10,8 @@
 namespace sg {
 namespace {
 
-// Pixels next to a discontinuity have no clean window; they copy the normal
-// of the 8-neighbour on their own side of the edge (smallest depth change),
-// wave by wave, so the normal field reaches up to the edge. Only the waiting
-// pixels are visited, so the cost is proportional to the edge length.
-// `todo` holds them in raster order. A waiting pixel's normal is NaN until
-// it is filled, and every copy is of a valid normal, so "still waiting" and
-// "no normal yet" are the same test on `todo`'s pixels, and a neighbour
-// without a normal (waiting or none at all) is never a source.
-void FillNearEdges(const Frame& frame, float factor, int waves,
-                   std::vector<std::size_t>* todo_list, NormalImage* out) {
-  const int w = frame.width, h = frame.height;
-  std::vector<std::size_t>& todo = *todo_list;
-  thread_local std::vector<std::pair<std::size_t, std::size_t>> copies;
-  for (int wave = 0; wave < waves && !todo.empty(); ++wave) {
-    copies.clear();
-    for (const std::size_t i : todo) {
-      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-      const float zi = frame.points[i].z();
-      float best_dz = factor * zi;
-      std::size_t best = i;
-      for (int dv = -1; dv <= 1; ++dv) {
-        for (int du = -1; du <= 1; ++du) {
-          const int uu = u + du, vv = v + dv;
-          if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-          const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
-          if (!out->IsValid(j)) continue;
-          const float dz = std::fabs(frame.points[j].z() - zi);
-          if (dz <= best_dz) best_dz = dz, best = j;
-        }
-      }
-      if (best != i) copies.emplace_back(i, best);
-    }
-    if (copies.empty()) break;
-    for (const auto& [i, j] : copies) {
-      out->normals[i] = out->normals[j];
-      out->curvature[i] = out->curvature[j];
-    }
-    std::erase_if(todo, [&](std::size_t i) { return out->IsValid(i); });
-  }
-}
+thread_local std::vector<std::size_t> waiting;
+thread_local std::vector<std::pair<std::size_t, std::size_t>> copies[2];
 
 }  // namespace
 
@@ -76,6 +38,73 @@ std::size_t NormalImage::CountValid() const {
       [](const Eigen::Vector3f& n) { return std::isfinite(n.x()); }));
 }
 
+namespace normals_detail {
+
+NearEdgeFill::NearEdgeFill(const Frame& frame, float depth_change_factor, NormalImage* out)
+    : frame_(frame), factor_(depth_change_factor), out_(out), todo_(waiting),
+      previous_(copies[0]), current_(copies[1]) {
+  todo_.clear(), previous_.clear(), current_.clear();
+}
+
+std::size_t NearEdgeFill::Source(std::size_t i) const {
+  const int w = frame_.width, h = frame_.height;
+  const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+  const float zi = frame_.points[i].z();
+  float best_dz = factor_ * zi;
+  std::size_t best = i;
+  for (int dv = -1; dv <= 1; ++dv) {
+    for (int du = -1; du <= 1; ++du) {
+      const int uu = u + du, vv = v + dv;
+      if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+      const std::size_t j = static_cast<std::size_t>(vv) * w + uu;
+      if (!out_->IsValid(j)) continue;
+      const float dz = std::fabs(frame_.points[j].z() - zi);
+      if (dz <= best_dz) best_dz = dz, best = j;
+    }
+  }
+  return best;
+}
+
+void NearEdgeFill::Apply(std::vector<std::pair<std::size_t, std::size_t>>* copies) {
+  for (const auto& [i, j] : *copies) {
+    out_->normals[i] = out_->normals[j];
+    out_->curvature[i] = out_->curvature[j];
+  }
+  copies->clear();
+}
+
+void NearEdgeFill::RowDone(int v) {
+  if (v == 0) return;
+  const std::size_t end = static_cast<std::size_t>(v) * frame_.width;  // row v's first pixel
+  for (; scanned_ < todo_.size() && todo_[scanned_] < end; ++scanned_) {
+    const std::size_t i = todo_[scanned_], j = Source(i);
+    if (j != i) current_.emplace_back(i, j);
+  }
+  Apply(&previous_);  // row v - 2: both its neighbour rows are scanned
+  std::swap(previous_, current_);
+}
+
+void NearEdgeFill::Finish(int waves) {
+  if (waves < 1) return;
+  for (; scanned_ < todo_.size(); ++scanned_) {
+    const std::size_t i = todo_[scanned_], j = Source(i);
+    if (j != i) current_.emplace_back(i, j);
+  }
+  Apply(&previous_), Apply(&current_);
+  std::erase_if(todo_, [&](std::size_t i) { return out_->IsValid(i); });
+  for (int wave = 1; wave < waves && !todo_.empty(); ++wave) {
+    for (const std::size_t i : todo_) {
+      const std::size_t j = Source(i);
+      if (j != i) current_.emplace_back(i, j);
+    }
+    if (current_.empty()) break;
+    Apply(&current_);
+    std::erase_if(todo_, [&](std::size_t i) { return out_->IsValid(i); });
+  }
+}
+
+}  // namespace normals_detail
+
 Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options,
                                 NormalImage* out) {
   std::string why;
@@ -90,11 +119,9 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
   // Every pixel is written below (NaN where there is no normal).
   out->normals.resize(n);
   out->curvature.resize(n);
-  thread_local std::vector<std::size_t> near_edge;
-  near_edge.clear();
-  normals_detail::EstimateRowNormals(frame, options, out, &near_edge);
-  FillNearEdges(frame, options.max_depth_change_factor, options.max_half_window_px + 1,
-                &near_edge, out);
+  normals_detail::NearEdgeFill fill(frame, options.max_depth_change_factor, out);
+  normals_detail::EstimateRowNormals(frame, options, out, &fill);
+  fill.Finish(options.max_half_window_px + 1);
   return Status::Ok();
 }
 

@@ -32,7 +32,8 @@ bool Jump(float zi, float zj, float factor) {
 
 // The normal of covariance (a b c / b d e / c e f): the largest column of
 // the adjugate, one power step, oriented against p; NaN when line-like.
-void PlainNormal(const float k[6], const Eigen::Vector3f& p, Eigen::Vector3f* n, float* curv) {
+void PlainNormal(const float k[6], const Eigen::Vector3f& p, Eigen::Vector3f* n,
+                 float* curv) {
   const float a = k[0], b = k[1], c = k[2], d = k[3], e = k[4], f = k[5];
   const float adj[3][3] = {{d * f - e * e, c * e - b * f, b * e - c * d},
                            {c * e - b * f, a * f - c * c, b * c - a * e},
@@ -40,7 +41,8 @@ void PlainNormal(const float k[6], const Eigen::Vector3f& p, Eigen::Vector3f* n,
   int col = 0;
   float best = -1;
   for (int j = 0; j < 3; ++j) {
-    const float s = adj[0][j] * adj[0][j] + (adj[1][j] * adj[1][j] + adj[2][j] * adj[2][j]);
+    const float s =
+        adj[0][j] * adj[0][j] + (adj[1][j] * adj[1][j] + adj[2][j] * adj[2][j]);
     if (j == 0 || s > best) best = s, col = j;
   }
   const float trace = (a + d) + f;
@@ -51,13 +53,17 @@ void PlainNormal(const float k[6], const Eigen::Vector3f& p, Eigen::Vector3f* n,
   const float scale = 1.0f / std::sqrt(best);
   float v[3], w[3];
   for (int i = 0; i < 3; ++i) v[i] = adj[i][col] * scale;
-  for (int i = 0; i < 3; ++i) w[i] = adj[i][0] * v[0] + (adj[i][1] * v[1] + adj[i][2] * v[2]);
-  const float norm = 1.0f / std::sqrt(w[0] * w[0] + (w[1] * w[1] + w[2] * w[2]));
+  for (int i = 0; i < 3; ++i)
+    w[i] = adj[i][0] * v[0] + (adj[i][1] * v[1] + adj[i][2] * v[2]);
+  const float norm =
+      1.0f / std::sqrt(w[0] * w[0] + (w[1] * w[1] + w[2] * w[2]));
   for (float& x : w) x *= norm;
-  const float cx = a * w[0] + (b * w[1] + c * w[2]), cy = b * w[0] + (d * w[1] + e * w[2]),
+  const float cx = a * w[0] + (b * w[1] + c * w[2]),
+              cy = b * w[0] + (d * w[1] + e * w[2]),
               cz = c * w[0] + (e * w[1] + f * w[2]);
   const float rayleigh = (w[0] * cx + (w[1] * cy + w[2] * cz)) / trace;
-  const float flip = (w[0] * p.x() + (w[1] * p.y() + w[2] * p.z())) > 0 ? -1.0f : 1.0f;
+  const float flip =
+      (w[0] * p.x() + (w[1] * p.y() + w[2] * p.z())) > 0 ? -1.0f : 1.0f;
   *n = Eigen::Vector3f(w[0] * flip, w[1] * flip, w[2] * flip);
   *curv = trace > 0 ? rayleigh : 0.0f;
 }
@@ -70,8 +76,10 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const float z = frame.points[at(u, v)].z();
-      const bool right = u + 1 < w && Jump(z, frame.points[at(u + 1, v)].z(), o.max_depth_change_factor);
-      const bool down = v + 1 < h && Jump(z, frame.points[at(u, v + 1)].z(), o.max_depth_change_factor);
+      const bool right = u + 1 < w && Jump(z, frame.points[at(u + 1, v)].z(),
+                                           o.max_depth_change_factor);
+      const bool down = v + 1 < h && Jump(z, frame.points[at(u, v + 1)].z(),
+                                          o.max_depth_change_factor);
       if (right) edge[at(u, v)] = edge[at(u + 1, v)] = 1;
       if (down) edge[at(u, v)] = edge[at(u, v + 1)] = 1;
     }
@@ -87,8 +95,10 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3f& q = frame.points[at(u, r - 1)];
       const bool valid = Frame::IsValidPoint(q);
-      const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
-      const double terms[10] = {valid ? 1.0 : 0.0, x, y, z, x * x, x * y, x * z, y * y, y * z, z * z};
+      const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0,
+                   z = valid ? q.z() : 0.0;
+      const double terms[10] = {
+          valid ? 1.0 : 0.0, x, y, z, x * x, x * y, x * z, y * y, y * z, z * z};
       for (int k = 0; k < 10; ++k) {
         run[k] += terms[k];
         I[r * stride + u + 1][k] = run[k] + I[(r - 1) * stride + u + 1][k];
@@ -107,14 +117,16 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3f& p = frame.points[at(u, v)];
       if (!Frame::IsValidPoint(p)) continue;
-      const float q = std::min(std::max(radius_px / p.z() + 0.5f, float(o.min_half_window_px)),
-                               float(o.max_half_window_px));
+      const float q = std::min(
+          std::max(radius_px / p.z() + 0.5f, float(o.min_half_window_px)),
+          float(o.max_half_window_px));
       int half = static_cast<int>(q), u0 = 0, u1 = 0, v0 = 0, v1 = 0;
       for (; half >= o.min_half_window_px; --half) {  // shrink away from edges
         u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
         v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half) + 1;
-        if (E[v1 * stride + u1 + 1] - E[v1 * stride + u0] - E[v0 * stride + u1 + 1] +
-                E[v0 * stride + u0] == 0) {
+        if (E[v1 * stride + u1 + 1] - E[v1 * stride + u0] -
+                E[v0 * stride + u1 + 1] + E[v0 * stride + u0] ==
+            0) {
           break;
         }
       }
@@ -124,15 +136,18 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
       }
       Moments m;
       for (int k = 0; k < 10; ++k) {
-        m[k] = ((I[v1 * stride + u1 + 1][k] - I[v0 * stride + u1 + 1][k]) - I[v1 * stride + u0][k]) +
+        m[k] = ((I[v1 * stride + u1 + 1][k] - I[v0 * stride + u1 + 1][k]) -
+                I[v1 * stride + u0][k]) +
                I[v0 * stride + u0][k];
       }
       const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
       if (m[0] < std::max(3.0, o.min_valid_fraction * area)) continue;
-      const double inv = 1.0 / m[0], mx = m[1] * inv, my = m[2] * inv, mz = m[3] * inv;
-      const float k6[6] = {float(m[4] * inv - mx * mx), float(m[5] * inv - mx * my),
-                           float(m[6] * inv - mx * mz), float(m[7] * inv - my * my),
-                           float(m[8] * inv - my * mz), float(m[9] * inv - mz * mz)};
+      const double inv = 1.0 / m[0], mx = m[1] * inv, my = m[2] * inv,
+                   mz = m[3] * inv;
+      const float k6[6] = {
+          float(m[4] * inv - mx * mx), float(m[5] * inv - mx * my),
+          float(m[6] * inv - mx * mz), float(m[7] * inv - my * my),
+          float(m[8] * inv - my * mz), float(m[9] * inv - mz * mz)};
       PlainNormal(k6, p, &out.normals[at(u, v)], &out.curvature[at(u, v)]);
     }
   }
@@ -150,7 +165,9 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
           for (int du = -1; du <= 1; ++du) {
             const int uu = u + du, vv = v + dv;
             if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-            if (pending[at(uu, vv)] || !std::isfinite(out.normals[at(uu, vv)].x())) continue;
+            if (pending[at(uu, vv)] ||
+                !std::isfinite(out.normals[at(uu, vv)].x()))
+              continue;
             const float dz = std::fabs(frame.points[at(uu, vv)].z() - zi);
             if (dz <= best_dz) best_dz = dz, best = at(uu, vv);
           }
@@ -159,7 +176,8 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
       }
     }
     for (const auto& [i, j] : copies) {
-      out.normals[i] = out.normals[j], out.curvature[i] = out.curvature[j], pending[i] = 0;
+      out.normals[i] = out.normals[j], out.curvature[i] = out.curvature[j],
+      pending[i] = 0;
     }
   }
   return out;
@@ -170,7 +188,8 @@ void ExpectSameBits(const NormalImage& a, const NormalImage& b) {
   ASSERT_EQ(a.normals.size(), b.normals.size());
   std::size_t differ = 0, first = 0;
   for (std::size_t i = 0; i < a.normals.size(); ++i) {
-    if (std::memcmp(a.normals[i].data(), b.normals[i].data(), 3 * sizeof(float)) != 0 ||
+    if (std::memcmp(a.normals[i].data(), b.normals[i].data(),
+                    3 * sizeof(float)) != 0 ||
         std::memcmp(&a.curvature[i], &b.curvature[i], sizeof(float)) != 0) {
       if (differ++ == 0) first = i;
     }
@@ -195,7 +214,8 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
   ExpectSameBits(ours, PlainNormals(frame, {}));
   // Other window bounds (another ring size and smallest half-size).
   NormalOptions wide;
-  wide.min_half_window_px = 2, wide.max_half_window_px = 9, wide.support_radius_m = 0.012f;
+  wide.min_half_window_px = 2, wide.max_half_window_px = 9,
+  wide.support_radius_m = 0.012f;
   ASSERT_TRUE(EstimateOrganizedNormals(frame, wide, &ours).ok());
   ExpectSameBits(ours, PlainNormals(frame, wide));
 }
@@ -203,7 +223,10 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnARealFrame) {
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
-  ASSERT_TRUE(ReadPcd((data / "real" / "milk_cartoon_all_small_clorox.pcd").string(), &frame).ok());
+  ASSERT_TRUE(
+      ReadPcd((data / "real" / "milk_cartoon_all_small_clorox.pcd").string(),
+              &frame)
+          .ok());
   NormalImage ours;
   ASSERT_TRUE(EstimateOrganizedNormals(frame, {}, &ours).ok());
   const NormalImage plain = PlainNormals(frame, {});
