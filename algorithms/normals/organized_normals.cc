@@ -10,6 +10,7 @@
 namespace sg {
 namespace {
 
+// NearEdgeFill's per-thread buffers, reused across frames.
 thread_local std::vector<std::size_t> waiting;
 thread_local std::vector<std::pair<std::size_t, std::size_t>> copies[2];
 
@@ -85,7 +86,7 @@ void NearEdgeFill::RowDone(int v) {
 }
 
 void NearEdgeFill::Finish(int waves) {
-  if (waves < 1) return;
+  // The first wave (always run: waves = max_half_window_px + 1 >= 2) ends.
   for (; scanned_ < todo_.size(); ++scanned_) {
     const std::size_t i = todo_[scanned_], j = Source(i);
     if (j != i) current_.emplace_back(i, j);
