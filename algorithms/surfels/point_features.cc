@@ -54,34 +54,35 @@ SG_SIMD_CLONES void AccumulateOtherRow(
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
 // 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives
-// the counts of rows 0, 1, ... in turn. The values are small integers, so
-// every float sum is exact and the order of the additions does not matter.
+// the counts of rows 0, 1, ... in turn, from the weight rows it is handed
+// (the features stage keeps only a ring of rows). The values are small
+// integers, so every float sum is exact and the order of the additions does
+// not matter.
 class NeighbourCounts {
  public:
-  NeighbourCounts(int w, int h, int radius, const float* weight)
-      : w_(w), h_(h), radius_(radius), weight_(weight) {
+  explicit NeighbourCounts(int w, int radius) : w_(w), radius_(radius) {
     thread_local std::vector<float> buffer;
     // Column sums with `radius` zeros on either side (the image border), then
     // the counts.
     buffer.assign(2 * static_cast<std::size_t>(w) + 2 * radius, 0.0f);
     column_ = buffer.data() + radius, count_ = column_ + w + radius;
-    for (int r = 0; r < std::min(h, radius); ++r) {
-      for (int u = 0; u < w; ++u) column_[u] += weight[static_cast<std::size_t>(r) * w + u];
-    }
   }
-  // Counts of the next row (valid until the next call).
-  const float* Next() {
-    const int v = v_++, w = w_, radius = radius_;
+  // Adds a weight row to the column sums (rows 0 .. radius - 1 before the
+  // first Next()).
+  void Add(const float* row) {
+    for (int u = 0; u < w_; ++u) column_[u] += row[u];
+  }
+  // Counts of the next row v from its own weights, those of row v + radius
+  // (`add`, nullptr past the last row) and of row v - radius - 1 (`drop`,
+  // nullptr before the first); valid until the next call.
+  const float* Next(const float* centre, const float* add, const float* drop) {
+    const int w = w_;
     // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (v + radius < h_) {
-      const float* add = weight_ + static_cast<std::size_t>(v + radius) * w;
-      for (int u = 0; u < w; ++u) column_[u] += add[u];
-    }
-    if (v - radius - 1 >= 0) {
-      const float* drop = weight_ + static_cast<std::size_t>(v - radius - 1) * w;
+    if (add != nullptr) Add(add);
+    if (drop != nullptr) {
       for (int u = 0; u < w; ++u) column_[u] -= drop[u];
     }
-    BoxRow(w, radius, column_, weight_ + static_cast<std::size_t>(v) * w, count_);
+    BoxRow(w, radius_, column_, centre, count_);
     return count_;
   }
 
@@ -97,10 +98,8 @@ class NeighbourCounts {
     }
   }
 
-  int w_, h_, radius_;
-  const float* weight_;
+  int w_, radius_;
   float *column_, *count_;
-  int v_ = 0;
 };
 
 // Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
@@ -135,10 +134,74 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
   }
 }
 
-void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
-                 const float* nz, const float* weight, std::vector<float>* beta) {
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  beta->resize(n);
+// Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
+// v - radius - 1 .. v + radius that Eq. 3's row v needs, in a ring of
+// 2 radius + 2 rows (per thread, reused across frames): a frame-sized SoA
+// copy was 4.9 MB written and read back per 640x480 frame.
+class SoaRing {
+ public:
+  SoaRing(int w, int radius) : w_(w), rows_(2 * radius + 2) {
+    thread_local std::vector<float> buffer;
+    buffer.resize(4 * static_cast<std::size_t>(rows_) * w);
+    data_ = buffer.data();
+  }
+  float* nx(int v) { return Row(v); }
+  float* ny(int v) { return Row(v) + w_; }
+  float* nz(int v) { return Row(v) + 2 * w_; }
+  float* weight(int v) { return Row(v) + 3 * w_; }
+
+ private:
+  float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * w_; }
+  int w_, rows_;
+  float* data_;
+};
+
+// Row v's gamma (Eq. 4), validity, Lab and SoA normals (into the ring).
+void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* soa,
+                PointFeatures* out) {
+  const int w = frame.width;
+  const std::size_t i0 = static_cast<std::size_t>(v) * w;
+  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0, soa->nx(v),
+                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0,
+                     out->valid.data() + i0);
+  RgbToLab(w, frame.colors.data() + i0, out->valid.data() + i0, out->lab.data()[i0].data());
+}
+
+// Eq. 3's per-pixel angle sums of rows v .. v + radius, in a ring.
+struct SumRing {
+  float* data;
+  int w, rows;
+  float* operator()(int v) const { return data + static_cast<std::size_t>(v % rows) * w; }
+};
+
+// Eq. 3's sums of row v's pairs with rows v .. v + radius (forward half-
+// window), added to both ends' sums.
+void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing& sum_row,
+                   float* angle) {
+  float* sum_i = sum_row(v);
+  const float *nx = soa->nx(v), *ny = soa->ny(v), *nz = soa->nz(v), *wi = soa->weight(v);
+  for (int du = 1; du <= radius; ++du) {
+    AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
+  }
+  for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
+    float* sum_j = sum_row(v + dv);
+    const float *jx = soa->nx(v + dv), *jy = soa->ny(v + dv), *jz = soa->nz(v + dv);
+    const float* wj = soa->weight(v + dv);
+    for (int du = -radius; du <= radius; ++du) {
+      const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
+      AccumulateOtherRow(u_begin, u_end, nx, ny, nz, wi, jx + du, jy + du, jz + du, wj + du,
+                         sum_i, sum_j + du);
+    }
+  }
+}
+
+// Every output row by row: row v + radius is prepared (gamma, valid, Lab,
+// SoA normals) just before row v's Eq. 3 pairs need it, so each input and
+// output row is touched while it is in cache.
+void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
+                 PointFeatures* out) {
+  const int w = frame.width, h = frame.height;
+  SoaRing soa(w, radius);
   // The sums of rows v .. v + radius only, in a ring (per thread, reused
   // across frames): processing row v adds its pairs to rows v .. v + radius,
   // so row v is complete after it and its slot is free for row v + radius + 1.
@@ -146,27 +209,22 @@ void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
   const int ring = radius + 1;
   thread_local std::vector<float> sum_buffer, angle_buffer;
   sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f), angle_buffer.resize(w);
-  auto sum_row = [&](int v) { return sum_buffer.data() + static_cast<std::size_t>(v % ring) * w; };
-  NeighbourCounts counts(w, h, radius, weight);
+  const SumRing sum_row{sum_buffer.data(), w, ring};
+  NeighbourCounts counts(w, radius);
+  for (int v = 0; v < std::min(h, radius); ++v) {
+    PrepareRow(frame, normals, v, &soa, out);
+    counts.Add(soa.weight(v));
+  }
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
   for (int v = 0; v < h; ++v) {
-    const std::size_t i0 = static_cast<std::size_t>(v) * w;
-    float* sum_i = sum_row(v);
-    for (int du = 1; du <= radius; ++du) {
-      AccumulateSameRow(0, w - du, 0, du, nx + i0, ny + i0, nz + i0, weight + i0, sum_i,
-                        angle_buffer.data());
-    }
-    for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
-      float* sum_j = sum_row(v + dv);
-      for (int du = -radius; du <= radius; ++du) {
-        const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
-        const std::size_t j0 = i0 + static_cast<std::size_t>(dv) * w + du;
-        AccumulateOtherRow(u_begin, u_end, nx + i0, ny + i0, nz + i0, weight + i0, nx + j0,
-                           ny + j0, nz + j0, weight + j0, sum_i, sum_j + du);
-      }
-    }
-    BetaRow(w, sum_i, counts.Next(), weight + i0, beta->data() + i0);
+    const bool add = v + radius < h;
+    if (add) PrepareRow(frame, normals, v + radius, &soa, out);
+    AccumulateRow(w, h, radius, v, &soa, sum_row, angle_buffer.data());
+    const float* count = counts.Next(soa.weight(v), add ? soa.weight(v + radius) : nullptr,
+                                     v - radius - 1 >= 0 ? soa.weight(v - radius - 1) : nullptr);
+    BetaRow(w, sum_row(v), count, soa.weight(v),
+            out->beta_rad.data() + static_cast<std::size_t>(v) * w);
   }
 }
 
@@ -192,16 +250,8 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   const std::size_t n = frame.size();
   out->width = w;
   out->height = h;
-  out->valid.resize(n), out->gamma_rad.resize(n);
-  // Structure-of-arrays normals, per-thread and reused across frames.
-  thread_local std::vector<float> normal_buffer;
-  normal_buffer.resize(4 * n);
-  float *nx = normal_buffer.data(), *ny = nx + n, *nz = ny + n, *weight = nz + n;
-  SoaNormalsAndGamma(n, frame.points.data(), normals.normals.data(), nx, ny, nz, weight,
-                     out->gamma_rad.data(), out->valid.data());
-  ComputeBeta(w, h, sigma_px / 2, nx, ny, nz, weight, &out->beta_rad);
-  out->lab.resize(n);
-  RgbToLab(n, frame.colors.data(), out->valid.data(), out->lab.data()->data());
+  out->valid.resize(n), out->gamma_rad.resize(n), out->beta_rad.resize(n), out->lab.resize(n);
+  ComputeRows(frame, normals, sigma_px / 2, out);
   return Status::Ok();
 }
 
