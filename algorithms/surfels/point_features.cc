@@ -199,7 +199,7 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
 // SoA normals) just before row v's Eq. 3 pairs need it, so each input and
 // output row is touched while it is in cache.
 void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
-                 PointFeatures* out) {
+                 PointFeatures* out, const std::function<void(int)>& row_done) {
   const int w = frame.width, h = frame.height;
   SoaRing soa(w, radius);
   // The sums of rows v .. v + radius only, in a ring (per thread, reused
@@ -225,6 +225,7 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
                                      v - radius - 1 >= 0 ? soa.weight(v - radius - 1) : nullptr);
     BetaRow(w, sum_row(v), count, soa.weight(v),
             out->beta_rad.data() + static_cast<std::size_t>(v) * w);
+    if (row_done) row_done(v);
   }
 }
 
@@ -238,6 +239,12 @@ void ComputeLab(const Frame& frame, std::vector<Eigen::Vector3f>* lab) {
 
 Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
                             int sigma_px, PointFeatures* out) {
+  return ComputePointFeatures(frame, normals, sigma_px, out, nullptr);
+}
+
+Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
+                            int sigma_px, PointFeatures* out,
+                            const std::function<void(int)>& row_done) {
   if (!frame.IsConsistent() || normals.width != frame.width ||
       normals.height != frame.height || normals.normals.size() != frame.size()) {
     return InvalidArgumentError("point features: normals of frame '" +
@@ -251,7 +258,7 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   out->width = w;
   out->height = h;
   out->valid.resize(n), out->gamma_rad.resize(n), out->beta_rad.resize(n), out->lab.resize(n);
-  ComputeRows(frame, normals, sigma_px / 2, out);
+  ComputeRows(frame, normals, sigma_px / 2, out, row_done);
   return Status::Ok();
 }
 

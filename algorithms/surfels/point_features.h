@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,14 @@ struct PointFeatures {
 // is not odd and >= 3.
 Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
                             int sigma_px, PointFeatures* features);
+
+// The same, calling row_done(v) for v = 0, 1, ... as soon as row v of every
+// output (and every row above it) is final, for a consumer that streams the
+// rows while they are in cache (ComputeFeaturesAndTwoPass). Rows below v
+// may be partly written at that point.
+Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
+                            int sigma_px, PointFeatures* features,
+                            const std::function<void(int)>& row_done);
 
 // CIE Lab of every pixel (OpenCV's 8-bit sRGB -> Lab values, D65; cie_lab.h), rescaled to
 // L in [0, 100] and a, b centred on 0. Exposed for tests and baselines.

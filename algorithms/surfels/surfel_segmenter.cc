@@ -54,17 +54,13 @@ Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
     return FailedPreconditionError("surfels: frame '" + frame.id +
                                    "' has no pixel with a valid normal");
   }
-  {
-    ScopedStageTimer timer(&out->timings, "features");
-    SG_RETURN_IF_ERROR(
-        ComputePointFeatures(frame, out->normals, options.sigma_px, &out->features));
-  }
+  // Features and the two-pass labelling in one pass over the rows (each row
+  // labelled while its points and features are in cache); it appends the
+  // "features" and "two_pass" timings.
   std::vector<std::uint32_t> segments;
-  {
-    ScopedStageTimer timer(&out->timings, "two_pass");
-    SG_RETURN_IF_ERROR(TwoPassLabeling(frame, out->features, options.comparator,
-                                       &segments, &out->two_pass_segments));
-  }
+  SG_RETURN_IF_ERROR(ComputeFeaturesAndTwoPass(frame, out->normals, options.sigma_px,
+                                               options.comparator, &out->features, &segments,
+                                               &out->two_pass_segments, &out->timings));
   {
     // The optional normal-mode split is timed with the fragments it feeds.
     ScopedStageTimer timer(&out->timings, "fragments");

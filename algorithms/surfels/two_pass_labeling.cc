@@ -1,9 +1,11 @@
 #include "algorithms/surfels/two_pass_labeling.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -223,6 +225,91 @@ float ComparatorDistance(const Frame& frame, const PointFeatures& features,
   return std::sqrt(dp * dp + db * db + dg * dg);
 }
 
+namespace {
+
+// The two passes, the first one row by row: Row(v) labels row v once rows
+// v - 1 and v of the features are final (TwoPassLabeling calls it for every
+// row in turn; ComputeFeaturesAndTwoPass as soon as the features stage has
+// finished the row); Finish() runs the second pass. Sizes are checked by the
+// caller.
+class TwoPassLabeler {
+ public:
+  TwoPassLabeler(const Frame& frame, const PointFeatures& features,
+                 const ComparatorOptions& options, std::vector<std::uint32_t>* labels)
+      : frame_(frame),
+        features_(features),
+        c_{options.threshold * options.threshold, 1.0f / options.beta_scale_rad,
+           1.0f / options.gamma_scale_rad, 1.0f / frame.intrinsics.fx_px,
+           options.depth_step_per_m2, std::numbers::sqrt2_v<float>},
+        w_(frame.width),
+        table_(frame.size()) {
+    // Structure-of-arrays points of the current and the previous row only
+    // (per-thread, reused across frames): a frame-sized copy would cost a
+    // second pass over memory for nothing.
+    thread_local std::vector<float> xyz_buffer;
+    thread_local std::vector<std::uint8_t> bits_buffer;
+    xyz_buffer.resize(6 * static_cast<std::size_t>(w_));
+    bits_buffer.resize(5 * static_cast<std::size_t>(w_));
+    cur_xyz_ = xyz_buffer.data(), prev_xyz_ = cur_xyz_ + 3 * w_;
+    left_ = bits_buffer.data(), diag_ = left_ + w_, top_ = diag_ + w_;
+    code_ = top_ + w_, no_row_ = code_ + w_;
+    std::fill(no_row_, no_row_ + w_, 0);  // validity of the row above row 0
+    labels->resize(frame.size());         // every pixel is written by LabelRow
+    lab_ = labels->data();
+  }
+
+  // First pass over row v (rows 0 .. v - 1 done).
+  void Row(int v) {
+    static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+    const int w = w_;
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const float* points = frame_.points.data()->data();
+    const float *beta = features_.beta_rad.data(), *gamma = features_.gamma_rad.data();
+    const std::uint8_t* valid = features_.valid.data();
+    SplitXyz(w, points + 3 * row, cur_xyz_, cur_xyz_ + w, cur_xyz_ + 2 * w);
+    const RowArrays cur{cur_xyz_, cur_xyz_ + w, cur_xyz_ + 2 * w, beta + row, gamma + row};
+    const std::size_t above = v > 0 ? row - w : row;  // unused when v = 0
+    const RowArrays prev{prev_xyz_, prev_xyz_ + w, prev_xyz_ + 2 * w, beta + above,
+                         gamma + above};
+    RowComparisons(w, cur, v > 0 ? &prev : nullptr, c_, left_, diag_, top_);
+    RowCodes(w, valid + row, v > 0 ? valid + above : no_row_, left_, diag_, top_, code_);
+    LabelRow(w, code_, lab_ + above, &table_, lab_ + row);
+    std::swap(cur_xyz_, prev_xyz_);
+  }
+
+  // Second pass: every provisional label becomes its set's final label,
+  // numbered in raster order of first appearance. Provisional labels are
+  // created in raster order and a set's root is its smallest label, so the
+  // sets appear in the order of their roots: one sweep over the table in
+  // label order resolves every label (a root numbers its set, any other
+  // label copies its smaller root's number), then the image is a lookup.
+  // Returns the number of segments.
+  std::uint32_t Finish() {
+    const std::uint32_t num_provisional = table_.size();
+    thread_local std::vector<std::uint32_t> final_label;
+    final_label.assign(num_provisional, 0);
+    std::uint32_t next = 0;
+    for (std::uint32_t x = 1; x < num_provisional; ++x) {
+      const std::uint32_t root = table_.Find(x);
+      final_label[x] = root == x ? ++next : final_label[root];
+    }
+    Relabel(frame_.size(), final_label.data(), lab_);  // final_label[0] = 0
+    return next;
+  }
+
+ private:
+  const Frame& frame_;
+  const PointFeatures& features_;
+  const ComparatorConstants c_;
+  const int w_;
+  EquivalenceTable table_;
+  float *cur_xyz_, *prev_xyz_;
+  std::uint8_t *left_, *diag_, *top_, *code_, *no_row_;
+  std::uint32_t* lab_;
+};
+
+}  // namespace
+
 Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
                        const ComparatorOptions& options,
                        std::vector<std::uint32_t>* labels,
@@ -232,62 +319,44 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
     return InvalidArgumentError("two-pass labelling: features of frame '" +
                                 frame.id + "' do not match its size");
   }
-  const int w = frame.width, h = frame.height;
-  const std::size_t n = frame.size();
-  const ComparatorConstants c{options.threshold * options.threshold,
-                              1.0f / options.beta_scale_rad,
-                              1.0f / options.gamma_scale_rad,
-                              1.0f / frame.intrinsics.fx_px,
-                              options.depth_step_per_m2,
-                              std::numbers::sqrt2_v<float>};
-  // Structure-of-arrays points of the current and the previous row only
-  // (per-thread, reused across frames): a frame-sized copy would cost a
-  // second pass over memory for nothing.
-  thread_local std::vector<float> xyz_buffer;
-  thread_local std::vector<std::uint8_t> bits_buffer;
-  xyz_buffer.resize(6 * static_cast<std::size_t>(w));
-  bits_buffer.resize(5 * static_cast<std::size_t>(w));
-  float* cur_xyz = xyz_buffer.data();
-  float* prev_xyz = cur_xyz + 3 * w;
-  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
-  const float* points = frame.points.data()->data();
-  std::uint8_t *left = bits_buffer.data(), *diag = left + w, *top = diag + w;
-  std::uint8_t *code = top + w, *no_row = code + w;
-  std::fill(no_row, no_row + w, 0);  // validity of the row above row 0
-  const float *beta = features.beta_rad.data(), *gamma = features.gamma_rad.data();
-  labels->resize(n);  // every pixel is written by LabelRow
-  std::uint32_t* lab = labels->data();
-  EquivalenceTable table(n);
-  // First pass: provisional labels and their equivalences.
-  for (int v = 0; v < h; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    SplitXyz(w, points + 3 * row, cur_xyz, cur_xyz + w, cur_xyz + 2 * w);
-    const RowArrays cur{cur_xyz, cur_xyz + w, cur_xyz + 2 * w, beta + row, gamma + row};
-    const std::size_t above = v > 0 ? row - w : row;  // unused when v = 0
-    const RowArrays prev{prev_xyz, prev_xyz + w, prev_xyz + 2 * w, beta + above,
-                         gamma + above};
-    RowComparisons(w, cur, v > 0 ? &prev : nullptr, c, left, diag, top);
-    RowCodes(w, features.valid.data() + row, v > 0 ? features.valid.data() + above : no_row,
-             left, diag, top, code);
-    LabelRow(w, code, lab + above, &table, lab + row);
-    std::swap(cur_xyz, prev_xyz);
+  TwoPassLabeler labeler(frame, features, options, labels);
+  for (int v = 0; v < frame.height; ++v) labeler.Row(v);
+  *num_segments = labeler.Finish();
+  return Status::Ok();
+}
+
+Status ComputeFeaturesAndTwoPass(const Frame& frame, const NormalImage& normals, int sigma_px,
+                                 const ComparatorOptions& options, PointFeatures* features,
+                                 std::vector<std::uint32_t>* labels,
+                                 std::uint32_t* num_segments, StageTimings* timings) {
+  // The labeller's constructor sizes the labels only; it reads the features
+  // row by row, after ComputePointFeatures has sized and finished them.
+  std::optional<TwoPassLabeler> labeler;
+  using Clock = std::chrono::steady_clock;
+  Clock::duration first_pass{};
+  const Clock::time_point start = Clock::now();
+  const double start_cpu_ms = ProcessCpuMs();
+  SG_RETURN_IF_ERROR(ComputePointFeatures(frame, normals, sigma_px, features, [&](int v) {
+    const Clock::time_point t0 = Clock::now();
+    if (v == 0) labeler.emplace(frame, *features, options, labels);
+    labeler->Row(v);
+    first_pass += Clock::now() - t0;
+  }));
+  const Clock::time_point second_pass = Clock::now();
+  *num_segments = labeler ? labeler->Finish() : 0;
+  if (labeler == std::nullopt) labels->clear();
+  if (timings != nullptr) {
+    // Wall time of each stage as measured; the CPU time of the fused call is
+    // split between them in the same proportion (one thread).
+    const Clock::time_point end = Clock::now();
+    const double wall_ms = std::chrono::duration<double, std::milli>(end - start).count();
+    const double two_pass_ms =
+        std::chrono::duration<double, std::milli>(first_pass + (end - second_pass)).count();
+    const double cpu_ms = ProcessCpuMs() - start_cpu_ms;
+    const double share = wall_ms > 0.0 ? two_pass_ms / wall_ms : 0.0;
+    timings->push_back({"features", wall_ms - two_pass_ms, cpu_ms * (1.0 - share)});
+    timings->push_back({"two_pass", two_pass_ms, cpu_ms * share});
   }
-  // Second pass: every provisional label becomes its set's final label,
-  // numbered in raster order of first appearance. Provisional labels are
-  // created in raster order and a set's root is its smallest label, so the
-  // sets appear in the order of their roots: one sweep over the table in
-  // label order resolves every label (a root numbers its set, any other
-  // label copies its smaller root's number), then the image is a lookup.
-  const std::uint32_t num_provisional = table.size();
-  thread_local std::vector<std::uint32_t> final_label;
-  final_label.assign(num_provisional, 0);
-  std::uint32_t next = 0;
-  for (std::uint32_t x = 1; x < num_provisional; ++x) {
-    const std::uint32_t root = table.Find(x);
-    final_label[x] = root == x ? ++next : final_label[root];
-  }
-  Relabel(n, final_label.data(), lab);  // final_label[0] = 0
-  *num_segments = next;
   return Status::Ok();
 }
 

@@ -8,6 +8,8 @@
 
 #include "algorithms/core/frame.h"
 #include "algorithms/core/status.h"
+#include "algorithms/core/timing.h"
+#include "algorithms/normals/organized_normals.h"
 #include "algorithms/surfels/point_features.h"
 #include "algorithms/surfels/surfel_options.h"
 
@@ -35,5 +37,18 @@ Status TwoPassLabeling(const Frame& frame, const PointFeatures& features,
                        const ComparatorOptions& options,
                        std::vector<std::uint32_t>* labels,
                        std::uint32_t* num_segments);
+
+// ComputePointFeatures and then TwoPassLabeling, fused: the first pass labels
+// each row as soon as the features stage has finished it, while the row's
+// points and features are still in cache (the separate calls read the 3.7 MB
+// points and the beta / gamma arrays back from memory). The same features,
+// labels and count as the two calls, and the same failures. When `timings`
+// is given, appends "features" and "two_pass" (the labelling rows and the
+// second pass) in that order; the fused call's CPU time is split between
+// them in proportion to their wall time.
+Status ComputeFeaturesAndTwoPass(const Frame& frame, const NormalImage& normals, int sigma_px,
+                                 const ComparatorOptions& options, PointFeatures* features,
+                                 std::vector<std::uint32_t>* labels,
+                                 std::uint32_t* num_segments, StageTimings* timings = nullptr);
 
 }  // namespace sg

@@ -3,7 +3,8 @@
 // two-pass labelling) <= 10 ms, BM_AnnealingIteration <= 4 ms.
 //   BM_Normals, BM_Features, BM_TwoPass, BM_Fragments: one stage each, from
 //     the previous stages' outputs;
-//   BM_FrontEnd: normals + features + two-pass;
+//   BM_FrontEnd: normals + features + two-pass (the last two fused, as the
+//     segmenter runs them: ComputeFeaturesAndTwoPass);
 //   BM_InitialSegmentation: the whole initial partition S (no refinement);
 //   BM_AnnealingIteration: one iteration of the annealing refiner from S
 //     (manual time = the refiner's own per-iteration clock, so the O(N)
@@ -100,8 +101,11 @@ void BM_FrontEnd(benchmark::State& state) {
   std::uint32_t n = 0;
   for (auto _ : state) {
     Status s = EstimateOrganizedNormals(*p.frame, p.options.normals, &normals);
-    if (s.ok()) s = ComputePointFeatures(*p.frame, normals, p.options.sigma_px, &f);
-    if (s.ok()) s = TwoPassLabeling(*p.frame, f, p.options.comparator, &labels, &n);
+    // As SegmentSurfels runs them: features and two-pass fused.
+    if (s.ok()) {
+      s = ComputeFeaturesAndTwoPass(*p.frame, normals, p.options.sigma_px, p.options.comparator,
+                                    &f, &labels, &n);
+    }
     benchmark::DoNotOptimize(s.ok());
   }
 }

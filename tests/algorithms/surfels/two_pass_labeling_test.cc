@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <deque>
 #include <set>
 
@@ -164,6 +165,27 @@ void ExpectSameAsReference(const Frame& frame, const std::string& name) {
   std::size_t differ = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) differ += labels[i] != reference[i];
   EXPECT_EQ(differ, 0u) << name;
+  // The fused call gives the same bits: features (NaNs included) and labels.
+  PointFeatures fused_f;
+  std::vector<std::uint32_t> fused_labels;
+  std::uint32_t fused_n = 0;
+  StageTimings timings;
+  ASSERT_TRUE(ComputeFeaturesAndTwoPass(frame, normals, o.sigma_px, o.comparator, &fused_f,
+                                        &fused_labels, &fused_n, &timings)
+                  .ok())
+      << name;
+  EXPECT_EQ(fused_n, n) << name;
+  EXPECT_EQ(fused_labels, labels) << name;
+  EXPECT_EQ(fused_f.valid, f.valid) << name;
+  auto same_bits = [](const void* a, const void* b, std::size_t bytes) {
+    return std::memcmp(a, b, bytes) == 0;
+  };
+  EXPECT_TRUE(same_bits(fused_f.beta_rad.data(), f.beta_rad.data(), 4 * f.beta_rad.size()));
+  EXPECT_TRUE(same_bits(fused_f.gamma_rad.data(), f.gamma_rad.data(), 4 * f.gamma_rad.size()));
+  EXPECT_TRUE(same_bits(fused_f.lab.data(), f.lab.data(), 12 * f.lab.size()));
+  ASSERT_EQ(timings.size(), 2u);
+  EXPECT_EQ(timings[0].stage, "features");
+  EXPECT_EQ(timings[1].stage, "two_pass");
 }
 
 TEST(TwoPassLabelingTest, EqualsAFloodFillOnRealAndGeneratedFrames) {
