@@ -163,8 +163,25 @@ SG_SIMD_CLONES void RowCodes(int w, const std::uint8_t* __restrict valid,
 // earlier pixel of the set would be above it), so a set's smallest label
 // is that of its first pixel (see TwoPassLabeling). `above` is the label
 // row above (read only where the codes link to it).
+// lab[start, end) = l, in blocks of 8 labels (one or two vector stores,
+// without the length-dependent branches of std::fill: runs on the real
+// frames are mostly a few pixels long). The last block may spill past `end`
+// onto pixels the first pass writes later (the rest of this row, the next
+// row), never past lab[limit - 1]; near the limit an exact fill.
+inline void FillRun(std::uint32_t* lab, int start, int end, int limit, std::uint32_t l) {
+  constexpr int kBlock = 8;
+  if (end + kBlock - 1 < limit) {
+    for (int u = start; u < end; u += kBlock) {
+      for (int k = 0; k < kBlock; ++k) lab[u + k] = l;
+    }
+  } else {
+    std::fill(lab + start, lab + end, l);
+  }
+}
+
+// `limit`: labels lab[0 .. limit - 1] may be written (>= w).
 void LabelRow(int w, const std::uint8_t* code, const std::uint32_t* above,
-              EquivalenceTable* table, std::uint32_t* lab) {
+              EquivalenceTable* table, std::uint32_t* lab, int limit) {
   std::uint32_t* parent = table->parent();
   std::uint32_t next = table->size();
   int u = 0;
@@ -198,7 +215,7 @@ void LabelRow(int w, const std::uint8_t* code, const std::uint32_t* above,
       parent[next] = next;
       l = next++;
     }
-    std::fill(lab + start, lab + u, l);
+    FillRun(lab, start, u, limit, l);
   }
   table->size() = next;
 }
@@ -273,7 +290,9 @@ class TwoPassLabeler {
                          gamma + above};
     RowComparisons(w, cur, v > 0 ? &prev : nullptr, c_, left_, diag_, top_);
     RowCodes(w, valid + row, v > 0 ? valid + above : no_row_, left_, diag_, top_, code_);
-    LabelRow(w, code_, lab_ + above, &table_, lab_ + row);
+    // The rows below are written later, so a run's fill may spill into them.
+    const int limit = v + 1 < frame_.height ? 2 * w : w;
+    LabelRow(w, code_, lab_ + above, &table_, lab_ + row, limit);
     std::swap(cur_xyz_, prev_xyz_);
   }
 
