@@ -51,6 +51,46 @@ SG_SIMD_CLONES void AccumulateOtherRow(
   }
 }
 
+// The same for all five offsets (dv, -2 .. 2) of radius 2 (sigma 5, the
+// paper's window) at once: each i-side sum takes its five terms in the
+// order of the single-offset calls (du = -2 .. 2), with the row-v normals
+// loaded once; the angles go to angle[k * stride + u], k = du + 2, for the
+// j side (AddOtherRowAngles). The j rows are read at u - 2 .. u + 2: they
+// carry two zero-weight columns on either side (SoaRing), whose pairs add
+// +0, which leaves every sum's bits unchanged (the sums are >= +0), so each
+// sum gets the same value as from the single-offset calls, which skip them.
+SG_SIMD_CLONES void AnglesOtherRowRadius2(
+    int w, const float* __restrict nxi, const float* __restrict nyi,
+    const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
+    const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
+    float* __restrict sum_i, int stride, float* __restrict angle) {
+  for (int u = 0; u < w; ++u) {
+    const float xi = nxi[u], yi = nyi[u], zi = nzi[u], vi = wi[u];
+    float s = sum_i[u];
+    for (int k = 0; k < 5; ++k) {
+      const int j = u + k - 2;
+      const float d = xi * nxj[j] + yi * nyj[j] + zi * nzj[j];
+      const float a = FastAcos(d) * (vi * wj[j]);
+      s += a;
+      angle[k * stride + u] = a;
+    }
+    sum_i[u] = s;
+  }
+}
+
+// The j side of AnglesOtherRowRadius2: sum_j[x] += the angle of the pair
+// (x - du, x) for du = -2 .. 2 in that order (the order of the single-offset
+// calls). The angle rows have two zero columns on either side (pairs whose
+// i side is outside the row), adding +0 as above.
+SG_SIMD_CLONES void AddOtherRowAngles(int w, const float* __restrict angle, int stride,
+                                      float* __restrict sum_j) {
+  for (int x = 0; x < w; ++x) {
+    float s = sum_j[x];
+    for (int k = 0; k < 5; ++k) s += angle[k * stride + x - (k - 2)];
+    sum_j[x] = s;
+  }
+}
+
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
 // 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives
@@ -140,19 +180,22 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
 // copy was 4.9 MB written and read back per 640x480 frame.
 class SoaRing {
  public:
-  SoaRing(int w, int radius) : w_(w), rows_(2 * radius + 2) {
+  // Each row of each array has kPad zero columns (normal 0, weight 0) on
+  // either side, so Eq. 3's radius-2 kernels need no border cases.
+  static constexpr int kPad = 2;
+  SoaRing(int w, int radius) : stride_(w + 2 * kPad), rows_(2 * radius + 2) {
     thread_local std::vector<float> buffer;
-    buffer.resize(4 * static_cast<std::size_t>(rows_) * w);
-    data_ = buffer.data();
+    buffer.assign(4 * static_cast<std::size_t>(rows_) * stride_, 0.0f);
+    data_ = buffer.data() + kPad;
   }
   float* nx(int v) { return Row(v); }
-  float* ny(int v) { return Row(v) + w_; }
-  float* nz(int v) { return Row(v) + 2 * w_; }
-  float* weight(int v) { return Row(v) + 3 * w_; }
+  float* ny(int v) { return Row(v) + stride_; }
+  float* nz(int v) { return Row(v) + 2 * stride_; }
+  float* weight(int v) { return Row(v) + 3 * stride_; }
 
  private:
-  float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * w_; }
-  int w_, rows_;
+  float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * stride_; }
+  int stride_, rows_;
   float* data_;
 };
 
@@ -187,6 +230,13 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
     float* sum_j = sum_row(v + dv);
     const float *jx = soa->nx(v + dv), *jy = soa->ny(v + dv), *jz = soa->nz(v + dv);
     const float* wj = soa->weight(v + dv);
+    if (radius == 2) {
+      // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
+      float* angles = angle + w + 2;  // past the same-row angles and a pad
+      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, angles);
+      AddOtherRowAngles(w, angles, w + 4, sum_j);
+      continue;
+    }
     for (int du = -radius; du <= radius; ++du) {
       const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
       AccumulateOtherRow(u_begin, u_end, nx, ny, nz, wi, jx + du, jy + du, jz + du, wj + du,
@@ -208,7 +258,10 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
   // Every sum receives its terms in the same order as with frame-sized sums.
   const int ring = radius + 1;
   thread_local std::vector<float> sum_buffer, angle_buffer;
-  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f), angle_buffer.resize(w);
+  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f);
+  // One angle row for the same-row pairs, then (radius 2) five rows of w + 4
+  // with two zero columns on either side (AnglesOtherRowRadius2).
+  angle_buffer.assign(static_cast<std::size_t>(w) + 5 * (static_cast<std::size_t>(w) + 4), 0.0f);
   const SumRing sum_row{sum_buffer.data(), w, ring};
   NeighbourCounts counts(w, radius);
   for (int v = 0; v < std::min(h, radius); ++v) {

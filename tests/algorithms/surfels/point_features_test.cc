@@ -111,13 +111,14 @@ TEST(PointFeaturesTest, InvalidPixelsAreNaNAndBadInputFails) {
 // clipped at the image border), 0 without one, NaN at an invalid pixel.
 // Rows with v % row_step == 0 are checked (every ring slot of the kernel's
 // sums is among them for any step not a multiple of sigma / 2 + 1).
-void ExpectBetaAsPlainEq3(const Frame& frame, const std::string& name, int row_step) {
+void ExpectBetaAsPlainEq3(const Frame& frame, const std::string& name, int row_step,
+                          int sigma_px = SurfelOptions().sigma_px) {
   const SurfelOptions o;
   NormalImage normals;
   PointFeatures f;
   ASSERT_TRUE(EstimateOrganizedNormals(frame, o.normals, &normals).ok()) << name;
-  ASSERT_TRUE(ComputePointFeatures(frame, normals, o.sigma_px, &f).ok()) << name;
-  const int w = frame.width, h = frame.height, r = o.sigma_px / 2;
+  ASSERT_TRUE(ComputePointFeatures(frame, normals, sigma_px, &f).ok()) << name;
+  const int w = frame.width, h = frame.height, r = sigma_px / 2;
   auto valid = [&](std::size_t i) { return frame.IsValidPoint(frame.points[i]) && normals.IsValid(i); };
   double max_error = 0;
   std::size_t checked = 0;
@@ -153,6 +154,9 @@ void ExpectBetaAsPlainEq3(const Frame& frame, const std::string& name, int row_s
 TEST(PointFeaturesTest, BetaEqualsAPlainEq3OnRealAndGeneratedFrames) {
   const synth::TestSceneOptions noisy = testing::NoisyKinectCentre(5);
   ExpectBetaAsPlainEq3(synth::MakeSmallBoxOnBox(noisy), "generated small box on box", 1);
+  // sigma 5 (radius 2) has its own kernels; other windows the general loop.
+  ExpectBetaAsPlainEq3(synth::MakeSmallBoxOnBox(noisy), "generated, sigma 3", 3, 3);
+  ExpectBetaAsPlainEq3(synth::MakeSmallBoxOnBox(noisy), "generated, sigma 7", 3, 7);
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
   ASSERT_TRUE(ReadPcd((data / "osd-learn" / "learn0.pcd").string(), &frame).ok());
