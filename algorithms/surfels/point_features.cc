@@ -51,6 +51,39 @@ SG_SIMD_CLONES void AccumulateOtherRow(
   }
 }
 
+// The same-row pairs of radius 2 (offsets (0, 1) and (0, 2)) in one pass:
+// a1[u], a2[u] = the angles of the pairs (u, u + 1), (u, u + 2); pairs
+// reaching into the zero-weight pad columns right of the row (SoaRing) are
+// +0, so a1[w - 1], a2[w - 2], a2[w - 1] = +0.
+SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
+                                         const float* __restrict ny,
+                                         const float* __restrict nz,
+                                         const float* __restrict weight, float* __restrict a1,
+                                         float* __restrict a2) {
+  for (int u = 0; u < w; ++u) {
+    const float d1 = nx[u] * nx[u + 1] + ny[u] * ny[u + 1] + nz[u] * nz[u + 1];
+    a1[u] = FastAcos(d1) * (weight[u] * weight[u + 1]);
+    const float d2 = nx[u] * nx[u + 2] + ny[u] * ny[u + 2] + nz[u] * nz[u + 2];
+    a2[u] = FastAcos(d2) * (weight[u] * weight[u + 2]);
+  }
+}
+
+// Their sums: sum[x] takes a1[x], a1[x - 1], a2[x], a2[x - 2] in this order,
+// the order of AccumulateSameRow's loops for du = 1 then 2 (i side, j side);
+// a1, a2 have zero pads left of the row, and +0 terms leave the sums' bits
+// unchanged (the sums are >= +0).
+SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
+                                     const float* __restrict a2, float* __restrict sum) {
+  for (int x = 0; x < w; ++x) {
+    float s = sum[x];
+    s += a1[x];
+    s += a1[x - 1];
+    s += a2[x];
+    s += a2[x - 2];
+    sum[x] = s;
+  }
+}
+
 // The same for all five offsets (dv, -2 .. 2) of radius 2 (sigma 5, the
 // paper's window) at once: each i-side sum takes its five terms in the
 // order of the single-offset calls (du = -2 .. 2), with the row-v normals
@@ -223,8 +256,18 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
                    float* angle) {
   float* sum_i = sum_row(v);
   const float *nx = soa->nx(v), *ny = soa->ny(v), *nz = soa->nz(v), *wi = soa->weight(v);
-  for (int du = 1; du <= radius; ++du) {
-    AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
+  // Radius 2: padded angle rows after the general loop's one row (see
+  // ComputeRows): rows 0 .. 4 for the other-row blocks, 5 and 6 same-row.
+  const std::size_t stride = static_cast<std::size_t>(w) + 4;
+  float* padded = angle + w + 2;
+  if (radius == 2) {
+    float *a1 = padded + 5 * stride, *a2 = padded + 6 * stride;
+    SameRowAnglesRadius2(w, nx, ny, nz, wi, a1, a2);
+    AddSameRowAngles(w, a1, a2, sum_i);
+  } else {
+    for (int du = 1; du <= radius; ++du) {
+      AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
+    }
   }
   for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
     float* sum_j = sum_row(v + dv);
@@ -232,9 +275,8 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
     const float* wj = soa->weight(v + dv);
     if (radius == 2) {
       // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
-      float* angles = angle + w + 2;  // past the same-row angles and a pad
-      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, angles);
-      AddOtherRowAngles(w, angles, w + 4, sum_j);
+      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, padded);
+      AddOtherRowAngles(w, padded, w + 4, sum_j);
       continue;
     }
     for (int du = -radius; du <= radius; ++du) {
@@ -259,9 +301,10 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
   const int ring = radius + 1;
   thread_local std::vector<float> sum_buffer, angle_buffer;
   sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f);
-  // One angle row for the same-row pairs, then (radius 2) five rows of w + 4
-  // with two zero columns on either side (AnglesOtherRowRadius2).
-  angle_buffer.assign(static_cast<std::size_t>(w) + 5 * (static_cast<std::size_t>(w) + 4), 0.0f);
+  // One angle row for the general loops, then (radius 2) seven rows of
+  // w + 4 with two zero columns on either side: five for the other-row
+  // blocks, two for the same-row pairs (AccumulateRow).
+  angle_buffer.assign(static_cast<std::size_t>(w) + 7 * (static_cast<std::size_t>(w) + 4), 0.0f);
   const SumRing sum_row{sum_buffer.data(), w, ring};
   NeighbourCounts counts(w, radius);
   for (int v = 0; v < std::min(h, radius); ++v) {
