@@ -51,37 +51,111 @@ SG_SIMD_CLONES void AccumulateOtherRow(
   }
 }
 
+// The same-row pairs of radius 2 (offsets (0, 1) and (0, 2)) in one pass:
+// a1[u], a2[u] = the angles of the pairs (u, u + 1), (u, u + 2); pairs
+// reaching into the zero-weight pad columns right of the row (SoaRing) are
+// +0, so a1[w - 1], a2[w - 2], a2[w - 1] = +0.
+SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
+                                         const float* __restrict ny,
+                                         const float* __restrict nz,
+                                         const float* __restrict weight, float* __restrict a1,
+                                         float* __restrict a2) {
+  for (int u = 0; u < w; ++u) {
+    const float d1 = nx[u] * nx[u + 1] + ny[u] * ny[u + 1] + nz[u] * nz[u + 1];
+    a1[u] = FastAcos(d1) * (weight[u] * weight[u + 1]);
+    const float d2 = nx[u] * nx[u + 2] + ny[u] * ny[u + 2] + nz[u] * nz[u + 2];
+    a2[u] = FastAcos(d2) * (weight[u] * weight[u + 2]);
+  }
+}
+
+// Their sums: sum[x] takes a1[x], a1[x - 1], a2[x], a2[x - 2] in this order,
+// the order of AccumulateSameRow's loops for du = 1 then 2 (i side, j side);
+// a1, a2 have zero pads left of the row, and +0 terms leave the sums' bits
+// unchanged (the sums are >= +0).
+SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
+                                     const float* __restrict a2, float* __restrict sum) {
+  for (int x = 0; x < w; ++x) {
+    float s = sum[x];
+    s += a1[x];
+    s += a1[x - 1];
+    s += a2[x];
+    s += a2[x - 2];
+    sum[x] = s;
+  }
+}
+
+// The same for all five offsets (dv, -2 .. 2) of radius 2 (sigma 5, the
+// paper's window) at once: each i-side sum takes its five terms in the
+// order of the single-offset calls (du = -2 .. 2), with the row-v normals
+// loaded once; the angles go to angle[k * stride + u], k = du + 2, for the
+// j side (AddOtherRowAngles). The j rows are read at u - 2 .. u + 2: they
+// carry two zero-weight columns on either side (SoaRing), whose pairs add
+// +0, which leaves every sum's bits unchanged (the sums are >= +0), so each
+// sum gets the same value as from the single-offset calls, which skip them.
+SG_SIMD_CLONES void AnglesOtherRowRadius2(
+    int w, const float* __restrict nxi, const float* __restrict nyi,
+    const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
+    const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
+    float* __restrict sum_i, int stride, float* __restrict angle) {
+  for (int u = 0; u < w; ++u) {
+    const float xi = nxi[u], yi = nyi[u], zi = nzi[u], vi = wi[u];
+    float s = sum_i[u];
+    for (int k = 0; k < 5; ++k) {
+      const int j = u + k - 2;
+      const float d = xi * nxj[j] + yi * nyj[j] + zi * nzj[j];
+      const float a = FastAcos(d) * (vi * wj[j]);
+      s += a;
+      angle[k * stride + u] = a;
+    }
+    sum_i[u] = s;
+  }
+}
+
+// The j side of AnglesOtherRowRadius2: sum_j[x] += the angle of the pair
+// (x - du, x) for du = -2 .. 2 in that order (the order of the single-offset
+// calls). The angle rows have two zero columns on either side (pairs whose
+// i side is outside the row), adding +0 as above.
+SG_SIMD_CLONES void AddOtherRowAngles(int w, const float* __restrict angle, int stride,
+                                      float* __restrict sum_j) {
+  for (int x = 0; x < w; ++x) {
+    float s = sum_j[x];
+    for (int k = 0; k < 5; ++k) s += angle[k * stride + x - (k - 2)];
+    sum_j[x] = s;
+  }
+}
+
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
 // 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives
-// the counts of rows 0, 1, ... in turn. The values are small integers, so
-// every float sum is exact and the order of the additions does not matter.
+// the counts of rows 0, 1, ... in turn, from the weight rows it is handed
+// (the features stage keeps only a ring of rows). The values are small
+// integers, so every float sum is exact and the order of the additions does
+// not matter.
 class NeighbourCounts {
  public:
-  NeighbourCounts(int w, int h, int radius, const float* weight)
-      : w_(w), h_(h), radius_(radius), weight_(weight) {
+  explicit NeighbourCounts(int w, int radius) : w_(w), radius_(radius) {
     thread_local std::vector<float> buffer;
     // Column sums with `radius` zeros on either side (the image border), then
     // the counts.
     buffer.assign(2 * static_cast<std::size_t>(w) + 2 * radius, 0.0f);
     column_ = buffer.data() + radius, count_ = column_ + w + radius;
-    for (int r = 0; r < std::min(h, radius); ++r) {
-      for (int u = 0; u < w; ++u) column_[u] += weight[static_cast<std::size_t>(r) * w + u];
-    }
   }
-  // Counts of the next row (valid until the next call).
-  const float* Next() {
-    const int v = v_++, w = w_, radius = radius_;
+  // Adds a weight row to the column sums (rows 0 .. radius - 1 before the
+  // first Next()).
+  void Add(const float* row) {
+    for (int u = 0; u < w_; ++u) column_[u] += row[u];
+  }
+  // Counts of the next row v from its own weights, those of row v + radius
+  // (`add`, nullptr past the last row) and of row v - radius - 1 (`drop`,
+  // nullptr before the first); valid until the next call.
+  const float* Next(const float* centre, const float* add, const float* drop) {
+    const int w = w_;
     // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (v + radius < h_) {
-      const float* add = weight_ + static_cast<std::size_t>(v + radius) * w;
-      for (int u = 0; u < w; ++u) column_[u] += add[u];
-    }
-    if (v - radius - 1 >= 0) {
-      const float* drop = weight_ + static_cast<std::size_t>(v - radius - 1) * w;
+    if (add != nullptr) Add(add);
+    if (drop != nullptr) {
       for (int u = 0; u < w; ++u) column_[u] -= drop[u];
     }
-    BoxRow(w, radius, column_, weight_ + static_cast<std::size_t>(v) * w, count_);
+    BoxRow(w, radius_, column_, centre, count_);
     return count_;
   }
 
@@ -97,10 +171,8 @@ class NeighbourCounts {
     }
   }
 
-  int w_, h_, radius_;
-  const float* weight_;
+  int w_, radius_;
   float *column_, *count_;
-  int v_ = 0;
 };
 
 // Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
@@ -135,38 +207,121 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
   }
 }
 
-void ComputeBeta(int w, int h, int radius, const float* nx, const float* ny,
-                 const float* nz, const float* weight, std::vector<float>* beta) {
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  beta->resize(n);
+// Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
+// v - radius - 1 .. v + radius that Eq. 3's row v needs, in a ring of
+// 2 radius + 2 rows (per thread, reused across frames): a frame-sized SoA
+// copy was 4.9 MB written and read back per 640x480 frame.
+class SoaRing {
+ public:
+  // Each row of each array has kPad zero columns (normal 0, weight 0) on
+  // either side, so Eq. 3's radius-2 kernels need no border cases.
+  static constexpr int kPad = 2;
+  SoaRing(int w, int radius) : stride_(w + 2 * kPad), rows_(2 * radius + 2) {
+    thread_local std::vector<float> buffer;
+    buffer.assign(4 * static_cast<std::size_t>(rows_) * stride_, 0.0f);
+    data_ = buffer.data() + kPad;
+  }
+  float* nx(int v) { return Row(v); }
+  float* ny(int v) { return Row(v) + stride_; }
+  float* nz(int v) { return Row(v) + 2 * stride_; }
+  float* weight(int v) { return Row(v) + 3 * stride_; }
+
+ private:
+  float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * stride_; }
+  int stride_, rows_;
+  float* data_;
+};
+
+// Row v's gamma (Eq. 4), validity, Lab and SoA normals (into the ring).
+void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* soa,
+                PointFeatures* out) {
+  const int w = frame.width;
+  const std::size_t i0 = static_cast<std::size_t>(v) * w;
+  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0, soa->nx(v),
+                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0,
+                     out->valid.data() + i0);
+  RgbToLab(w, frame.colors.data() + i0, out->valid.data() + i0, out->lab.data()[i0].data());
+}
+
+// Eq. 3's per-pixel angle sums of rows v .. v + radius, in a ring.
+struct SumRing {
+  float* data;
+  int w, rows;
+  float* operator()(int v) const { return data + static_cast<std::size_t>(v % rows) * w; }
+};
+
+// Eq. 3's sums of row v's pairs with rows v .. v + radius (forward half-
+// window), added to both ends' sums.
+void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing& sum_row,
+                   float* angle) {
+  float* sum_i = sum_row(v);
+  const float *nx = soa->nx(v), *ny = soa->ny(v), *nz = soa->nz(v), *wi = soa->weight(v);
+  // Radius 2: padded angle rows after the general loop's one row (see
+  // ComputeRows): rows 0 .. 4 for the other-row blocks, 5 and 6 same-row.
+  const std::size_t stride = static_cast<std::size_t>(w) + 4;
+  float* padded = angle + w + 2;
+  if (radius == 2) {
+    float *a1 = padded + 5 * stride, *a2 = padded + 6 * stride;
+    SameRowAnglesRadius2(w, nx, ny, nz, wi, a1, a2);
+    AddSameRowAngles(w, a1, a2, sum_i);
+  } else {
+    for (int du = 1; du <= radius; ++du) {
+      AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
+    }
+  }
+  for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
+    float* sum_j = sum_row(v + dv);
+    const float *jx = soa->nx(v + dv), *jy = soa->ny(v + dv), *jz = soa->nz(v + dv);
+    const float* wj = soa->weight(v + dv);
+    if (radius == 2) {
+      // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
+      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, padded);
+      AddOtherRowAngles(w, padded, w + 4, sum_j);
+      continue;
+    }
+    for (int du = -radius; du <= radius; ++du) {
+      const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
+      AccumulateOtherRow(u_begin, u_end, nx, ny, nz, wi, jx + du, jy + du, jz + du, wj + du,
+                         sum_i, sum_j + du);
+    }
+  }
+}
+
+// Every output row by row: row v + radius is prepared (gamma, valid, Lab,
+// SoA normals) just before row v's Eq. 3 pairs need it, so each input and
+// output row is touched while it is in cache.
+void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
+                 PointFeatures* out, const std::function<void(int)>& row_done) {
+  const int w = frame.width, h = frame.height;
+  SoaRing soa(w, radius);
   // The sums of rows v .. v + radius only, in a ring (per thread, reused
   // across frames): processing row v adds its pairs to rows v .. v + radius,
   // so row v is complete after it and its slot is free for row v + radius + 1.
   // Every sum receives its terms in the same order as with frame-sized sums.
   const int ring = radius + 1;
   thread_local std::vector<float> sum_buffer, angle_buffer;
-  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f), angle_buffer.resize(w);
-  auto sum_row = [&](int v) { return sum_buffer.data() + static_cast<std::size_t>(v % ring) * w; };
-  NeighbourCounts counts(w, h, radius, weight);
+  sum_buffer.assign(static_cast<std::size_t>(ring) * w, 0.0f);
+  // One angle row for the general loops, then (radius 2) seven rows of
+  // w + 4 with two zero columns on either side: five for the other-row
+  // blocks, two for the same-row pairs (AccumulateRow).
+  angle_buffer.assign(static_cast<std::size_t>(w) + 7 * (static_cast<std::size_t>(w) + 4), 0.0f);
+  const SumRing sum_row{sum_buffer.data(), w, ring};
+  NeighbourCounts counts(w, radius);
+  for (int v = 0; v < std::min(h, radius); ++v) {
+    PrepareRow(frame, normals, v, &soa, out);
+    counts.Add(soa.weight(v));
+  }
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
   for (int v = 0; v < h; ++v) {
-    const std::size_t i0 = static_cast<std::size_t>(v) * w;
-    float* sum_i = sum_row(v);
-    for (int du = 1; du <= radius; ++du) {
-      AccumulateSameRow(0, w - du, 0, du, nx + i0, ny + i0, nz + i0, weight + i0, sum_i,
-                        angle_buffer.data());
-    }
-    for (int dv = 1; dv <= radius && v + dv < h; ++dv) {
-      float* sum_j = sum_row(v + dv);
-      for (int du = -radius; du <= radius; ++du) {
-        const int u_begin = std::max(0, -du), u_end = std::min(w, w - du);
-        const std::size_t j0 = i0 + static_cast<std::size_t>(dv) * w + du;
-        AccumulateOtherRow(u_begin, u_end, nx + i0, ny + i0, nz + i0, weight + i0, nx + j0,
-                           ny + j0, nz + j0, weight + j0, sum_i, sum_j + du);
-      }
-    }
-    BetaRow(w, sum_i, counts.Next(), weight + i0, beta->data() + i0);
+    const bool add = v + radius < h;
+    if (add) PrepareRow(frame, normals, v + radius, &soa, out);
+    AccumulateRow(w, h, radius, v, &soa, sum_row, angle_buffer.data());
+    const float* count = counts.Next(soa.weight(v), add ? soa.weight(v + radius) : nullptr,
+                                     v - radius - 1 >= 0 ? soa.weight(v - radius - 1) : nullptr);
+    BetaRow(w, sum_row(v), count, soa.weight(v),
+            out->beta_rad.data() + static_cast<std::size_t>(v) * w);
+    if (row_done) row_done(v);
   }
 }
 
@@ -180,6 +335,12 @@ void ComputeLab(const Frame& frame, std::vector<Eigen::Vector3f>* lab) {
 
 Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
                             int sigma_px, PointFeatures* out) {
+  return ComputePointFeatures(frame, normals, sigma_px, out, nullptr);
+}
+
+Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
+                            int sigma_px, PointFeatures* out,
+                            const std::function<void(int)>& row_done) {
   if (!frame.IsConsistent() || normals.width != frame.width ||
       normals.height != frame.height || normals.normals.size() != frame.size()) {
     return InvalidArgumentError("point features: normals of frame '" +
@@ -192,16 +353,8 @@ Status ComputePointFeatures(const Frame& frame, const NormalImage& normals,
   const std::size_t n = frame.size();
   out->width = w;
   out->height = h;
-  out->valid.resize(n), out->gamma_rad.resize(n);
-  // Structure-of-arrays normals, per-thread and reused across frames.
-  thread_local std::vector<float> normal_buffer;
-  normal_buffer.resize(4 * n);
-  float *nx = normal_buffer.data(), *ny = nx + n, *nz = ny + n, *weight = nz + n;
-  SoaNormalsAndGamma(n, frame.points.data(), normals.normals.data(), nx, ny, nz, weight,
-                     out->gamma_rad.data(), out->valid.data());
-  ComputeBeta(w, h, sigma_px / 2, nx, ny, nz, weight, &out->beta_rad);
-  out->lab.resize(n);
-  RgbToLab(n, frame.colors.data(), out->valid.data(), out->lab.data()->data());
+  out->valid.resize(n), out->gamma_rad.resize(n), out->beta_rad.resize(n), out->lab.resize(n);
+  ComputeRows(frame, normals, sigma_px / 2, out, row_done);
   return Status::Ok();
 }
 
