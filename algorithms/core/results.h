@@ -21,7 +21,9 @@ namespace sg {
 struct Surfel {
   Label id = kUnlabeled;                 // its value in surfel_labels
   std::vector<std::uint32_t> pixels;     // pixel indices i = v * width + u
-  std::vector<std::uint32_t> boundary;   // pixels with a neighbour elsewhere
+  // Pixels on the frame border or with a 4-neighbour outside the surfel
+  // (IsSurfelBoundaryPixel, algorithms/surfels/surfel_builder.h).
+  std::vector<std::uint32_t> boundary;
   Eigen::Vector3f centroid_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f mean_normal = Eigen::Vector3f::UnitZ();  // towards camera
   // Least-squares plane of its points (initialised: z = 0, normal +z).

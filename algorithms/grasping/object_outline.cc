@@ -5,10 +5,13 @@
 #include <string>
 #include <unordered_map>
 
+#include "algorithms/surfels/surfel_builder.h"
+
 namespace sg {
 namespace {
 
-// The pixel-weighted union of `members` as surfel `id`.
+// The pixel-weighted union of `members` as surfel `id`, without its
+// boundary (UnionBoundary, once the label image holds the union).
 Surfel UnionSurfel(const std::vector<const Surfel*>& members, Label id) {
   Surfel u;
   u.id = id;
@@ -19,7 +22,6 @@ Surfel UnionSurfel(const std::vector<const Surfel*>& members, Label id) {
   for (const Surfel* s : members) {
     const double w = static_cast<double>(s->pixels.size());
     u.pixels.insert(u.pixels.end(), s->pixels.begin(), s->pixels.end());
-    u.boundary.insert(u.boundary.end(), s->boundary.begin(), s->boundary.end());
     centroid += w * s->centroid_m.cast<double>();
     // Each member's normal towards the camera (at the origin) before the sum.
     Eigen::Vector3d n = s->mean_normal.cast<double>();
@@ -30,7 +32,6 @@ Surfel UnionSurfel(const std::vector<const Surfel*>& members, Label id) {
     total += w;
   }
   std::sort(u.pixels.begin(), u.pixels.end());
-  std::sort(u.boundary.begin(), u.boundary.end());
   if (total <= 0.0) return u;
   u.centroid_m = (centroid / total).cast<float>();
   if (normal.norm() > 1e-9) u.mean_normal = normal.normalized().cast<float>();
@@ -38,6 +39,24 @@ Surfel UnionSurfel(const std::vector<const Surfel*>& members, Label id) {
   u.mean_lab = (lab / total).cast<float>();
   u.mean_beta_rad = static_cast<float>(beta / total);
   return u;
+}
+
+// The pixels of `u` on its boundary in `labels` (where u's pixels carry its
+// id): IsSurfelBoundaryPixel, the definition BuildSurfels uses. Not the
+// members' lists: a member's pixel next to another member is interior to
+// the union (and a member's interior pixel may border a pixel of the
+// member's label that u.pixels does not hold, e.g. one without a valid
+// point in ComputeSurfelStats' surfels).
+std::vector<std::uint32_t> UnionBoundary(const LabelImage& labels,
+                                         const Surfel& u) {
+  std::vector<std::uint32_t> boundary;
+  const std::uint32_t w = static_cast<std::uint32_t>(labels.width());
+  for (std::uint32_t i : u.pixels) {  // sorted: so is the boundary
+    if (IsSurfelBoundaryPixel(labels, static_cast<int>(i % w),
+                              static_cast<int>(i / w)))
+      boundary.push_back(i);
+  }
+  return boundary;
 }
 
 }  // namespace
@@ -77,6 +96,7 @@ Status MergeObjectSurfels(const Frame& frame,
       }
       seg->surfel_labels.data()[i] = id;
     }
+    u.boundary = UnionBoundary(seg->surfel_labels, u);
     o.surfels = {id};
     index_by_id[id] = seg->surfels.size();
     seg->surfels.push_back(std::move(u));

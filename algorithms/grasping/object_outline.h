@@ -19,7 +19,9 @@ namespace sg {
 // MaxLabel + 1, + 2, ...; relabelled in seg->surfel_labels, so the shape
 // descriptor sees the whole object as "inside"), and makes it the object's
 // only surfel. Its centroid, mean normal (towards the camera), plane, Lab
-// and beta are the pixel-weighted means of the members'. The members stay
+// and beta are the pixel-weighted means of the members'; its boundary is
+// the union's own (IsSurfelBoundaryPixel in the relabelled image, as
+// BuildSurfels makes it): no pixel between two members. The members stay
 // in seg->surfels without pixels in the label image. Objects whose surfels
 // are missing from `seg` are left as they are (the caller reports them).
 // Error: more surfels than the Label range holds.

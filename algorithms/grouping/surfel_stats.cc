@@ -5,6 +5,7 @@
 #include <string>
 
 #include "algorithms/grouping/plane_fit.h"
+#include "algorithms/surfels/surfel_builder.h"
 
 namespace sg {
 namespace {
@@ -38,14 +39,6 @@ Eigen::Vector3f RgbToLab(const Rgb8& c) {
   };
   const float fx = f(x), fy = f(y), fz = f(z);
   return {116.0f * fy - 16.0f, 500.0f * (fx - fy), 200.0f * (fy - fz)};
-}
-
-bool IsBoundary(const LabelImage& labels, int u, int v) {
-  const Label l = labels.at(u, v);
-  return (u > 0 && labels.at(u - 1, v) != l) ||
-         (u + 1 < labels.width() && labels.at(u + 1, v) != l) ||
-         (v > 0 && labels.at(u, v - 1) != l) ||
-         (v + 1 < labels.height() && labels.at(u, v + 1) != l);
 }
 
 // A plane through the centroid facing the camera, for surfels too small or
@@ -133,7 +126,7 @@ Status ComputeSurfelStats(const Frame& frame, const LabelImage& labels,
       const std::size_t i = labels.Index(u, v);
       Surfel& s = (*surfels)[index[l]];
       if (frame.IsValid(i)) s.pixels.push_back(static_cast<std::uint32_t>(i));
-      if (IsBoundary(labels, u, v)) {
+      if (IsSurfelBoundaryPixel(labels, u, v)) {
         s.boundary.push_back(static_cast<std::uint32_t>(i));
       }
     }

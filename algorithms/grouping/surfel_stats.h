@@ -20,7 +20,8 @@ namespace sg {
 
 // Fills one Surfel per distinct non-zero label of `labels`, ordered by label:
 // id, pixels (labelled pixels with a valid point), boundary (labelled pixels
-// with a 4-neighbour of another label, 0 included), centroid_m, plane (least
+// on the frame border or with a 4-neighbour of another label, 0 included:
+// IsSurfelBoundaryPixel, as BuildSurfels), centroid_m, plane (least
 // squares, FitPlane, normal towards the camera), mean_normal (the normalised
 // mean of `normals` over the surfel when given, each flipped towards the
 // camera first; else the plane normal) and mean_lab (CIE Lab, D65, of the

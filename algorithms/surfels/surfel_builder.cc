@@ -60,8 +60,9 @@ SG_AVX2_CLONES void AccumulateRun(
 }
 
 // out[u] = 1 for the pixels of row v that are not interior (interior: not
-// on the frame border, four equal 4-neighbours); branch-free over the inner
-// columns, so the compiler vectorises it.
+// on the frame border, four equal 4-neighbours): IsSurfelBoundaryPixel for a
+// whole row, branch-free over the inner columns, so the compiler vectorises
+// it.
 void BoundaryRow(const Label* __restrict lab, int w, int h, int v, std::uint8_t* __restrict out) {
   if (v == 0 || v + 1 == h || w < 3) {
     std::fill(out, out + w, std::uint8_t{1});

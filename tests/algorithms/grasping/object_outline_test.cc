@@ -67,6 +67,51 @@ TEST(ObjectOutlineTest, MergesTheObjectsSurfelsIntoOne) {
   EXPECT_NEAR(u.centroid_m.y(), -0.01f, 1e-3f);  // the face's centre
 }
 
+// Whether pixel i of `labels` has all four 4-neighbours inside the image
+// and labelled l (written out here, independently of IsSurfelBoundaryPixel).
+bool Interior(const LabelImage& labels, std::uint32_t i, Label l) {
+  const int w = labels.width(), h = labels.height();
+  const int u = static_cast<int>(i) % w, v = static_cast<int>(i) / w;
+  if (u == 0 || v == 0 || u == w - 1 || v == h - 1) return false;
+  return labels.at(u - 1, v) == l && labels.at(u + 1, v) == l &&
+         labels.at(u, v - 1) == l && labels.at(u, v + 1) == l;
+}
+
+// The union's boundary is its own outline: the members' boundary pixels
+// along the three cuts between them are interior to the union.
+TEST(ObjectOutlineTest, UnionBoundaryHoldsNoPixelOfTheCuts) {
+  TestScene scene = FragmentedBox();
+  std::vector<ObjectHypothesis> objects = scene.seg.objects;
+  std::vector<std::uint32_t> members_boundary;
+  for (const Surfel& s : scene.seg.surfels) {
+    if (s.id != 1)
+      members_boundary.insert(members_boundary.end(), s.boundary.begin(),
+                              s.boundary.end());
+  }
+  ASSERT_TRUE(MergeObjectSurfels(scene.frame, &objects, &scene.seg).ok());
+  const Surfel& u = scene.seg.surfels.back();
+  const LabelImage& labels = scene.seg.surfel_labels;
+  // The members' lists hold the cuts (two rows of pixels per cut, across
+  // the 4 cm face): the old union boundary, their concatenation.
+  std::size_t on_cuts = 0;
+  for (std::uint32_t i : members_boundary) on_cuts += Interior(labels, i, u.id);
+  EXPECT_GT(on_cuts, 3u * 2u * 20u);
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t i : u.pixels) {
+    if (!Interior(labels, i, u.id)) expected.push_back(i);
+  }
+  EXPECT_EQ(u.boundary, expected);
+  EXPECT_LE(u.boundary.size() + on_cuts, members_boundary.size());
+  // No boundary point lies at a cut's height: the face's rows
+  // y = -0.04, -0.01, 0.02 m are crossed only at the box's two long sides.
+  for (std::uint32_t i : u.boundary) {
+    const Eigen::Vector3f& p = scene.frame.points[i];
+    if (!scene.frame.IsValid(i) || std::abs(p.x() - 0.02f) > 0.015f) continue;
+    for (float cut : {-0.04f, -0.01f, 0.02f})
+      EXPECT_GT(std::abs(p.y() - cut), 0.003f) << "pixel " << i;
+  }
+}
+
 TEST(ObjectOutlineTest, FragmentedBoxIsGraspedAtItsCentreOnlyWithTheOption) {
   const TestScene scene = FragmentedBox();
   GraspOptions o;  // the paper's values

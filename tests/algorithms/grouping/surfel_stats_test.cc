@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/surfels/surfel_builder.h"
 #include "tests/algorithms/grouping/synthetic_scene.h"
 
 namespace sg {
@@ -24,6 +25,16 @@ TEST(SurfelStatsTest, FillsGeometryOfEverySurfel) {
     EXPECT_EQ(sf.id, k + 1);
     for (std::uint32_t i : sf.pixels) EXPECT_EQ(s.surfel_labels[i], sf.id);
     for (std::uint32_t i : sf.boundary) EXPECT_EQ(s.surfel_labels[i], sf.id);
+    // BuildSurfels' boundary (IsSurfelBoundaryPixel), the frame border
+    // included; every labelled pixel of the surfel is looked at.
+    std::size_t on_boundary = 0;
+    for (int v = 0; v < s.surfel_labels.height(); ++v) {
+      for (int u = 0; u < s.surfel_labels.width(); ++u) {
+        if (s.surfel_labels.at(u, v) == sf.id)
+          on_boundary += IsSurfelBoundaryPixel(s.surfel_labels, u, v);
+      }
+    }
+    EXPECT_EQ(sf.boundary.size(), on_boundary);
     EXPECT_LE(sf.boundary.size(), sf.pixels.size());
     // Facing the camera, and through the centroid.
     EXPECT_LT(sf.mean_normal.dot(sf.centroid_m), 0.0f);

@@ -7,6 +7,7 @@ sg_add_test(surfels_tests
     normal_split_test.cc
     point_features_test.cc
     surface_model_test.cc
+    surfel_builder_test.cc
     surfel_objective_test.cc
     surfel_segmenter_real_test.cc
     surfel_segmenter_test.cc
