@@ -42,7 +42,16 @@ Status SurfelGraspPipeline::Run(const Frame& frame,
   *result = PipelineResult{};
   SegmentationResult& seg = result->segmentation;
   SurfelSegmenter segmenter(options.surfels);
-  SG_RETURN_IF_ERROR(segmenter.Segment(frame, &seg));
+  // The surfel stage's point features are kept for the grasp stage only
+  // when its colour test reads their Lab (otherwise they are freed with the
+  // stage, as before: no memory held through grouping and grasping).
+  const GraspOptions& grasping = options.grasping;
+  const bool keep_features = options.run_grasping &&
+                             grasping.support_protrusion_m > 0.0f &&
+                             grasping.protrusion_colour_lab > 0.0f;
+  PointFeatures features;
+  SG_RETURN_IF_ERROR(
+      segmenter.Segment(frame, &seg, keep_features ? &features : nullptr));
   result->refinement = segmenter.last_refinement();
   // GroupSurfels appends its diagnostics to the surfel stage's message.
   SG_RETURN_IF_ERROR(GroupSurfels(frame, options.grouping, &seg));
@@ -50,7 +59,8 @@ Status SurfelGraspPipeline::Run(const Frame& frame,
   if (options.run_grasping) {
     SurfelGraspSelector selector(options.grasping);
     ScopedStageTimer timer(&result->timings, "grasping");
-    SG_RETURN_IF_ERROR(selector.Select(frame, seg, &result->grasps));
+    SG_RETURN_IF_ERROR(selector.Select(
+        frame, seg, keep_features ? &features : nullptr, &result->grasps));
     timer.Stop();
     result->grasp_message = selector.last_stats().message;
   }

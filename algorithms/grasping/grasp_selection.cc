@@ -252,14 +252,15 @@ Status GenerateSurfelGrasps(const Frame& frame, const LabelImage& surfel_labels,
 
 Status SelectGrasps(const Frame& frame, const SegmentationResult& input,
                     const GraspOptions& options, std::vector<Grasp>* grasps,
-                    GraspSelectionStats* stats) {
+                    GraspSelectionStats* stats, const PointFeatures* features) {
   std::string why;
   if (!options.IsValid(&why)) return InvalidArgumentError(why);
   SG_RETURN_IF_ERROR(CheckInputs(frame, input));
   // With support_protrusion_m, a copy with the protrusions split off.
   SegmentationResult split;
   if (options.support_protrusion_m > 0.0f) {
-    SG_RETURN_IF_ERROR(SplitSupportProtrusions(frame, input, options, &split));
+    SG_RETURN_IF_ERROR(SplitSupportProtrusions(frame, input, options, &split,
+                                               nullptr, features));
   }
   if (options.grasp_object_outline && options.support_protrusion_m <= 0.0f)
     split = input;

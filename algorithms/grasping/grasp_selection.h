@@ -45,6 +45,7 @@
 #include "algorithms/grasping/grasp_options.h"
 #include "algorithms/grasping/surfel_boundary.h"
 #include "algorithms/grasping/symmetric_pairs.h"
+#include "algorithms/surfels/point_features.h"
 
 namespace sg {
 
@@ -98,8 +99,12 @@ Status GenerateSurfelGrasps(const Frame& frame, const LabelImage& surfel_labels,
 // not an error: Ok, no grasps, and stats->message says why. Fails on invalid
 // options, an empty or inconsistent frame, a surfel label image that does
 // not match it, or an object listing a surfel that does not exist.
+// `features` (optional): the surfel stage's point features of `frame`; the
+// colour protrusion test reads their Lab instead of converting the frame's
+// colours (SplitSupportProtrusions; the same values, so the same grasps).
 Status SelectGrasps(const Frame& frame, const SegmentationResult& seg,
                     const GraspOptions& options, std::vector<Grasp>* grasps,
-                    GraspSelectionStats* stats);
+                    GraspSelectionStats* stats,
+                    const PointFeatures* features = nullptr);
 
 }  // namespace sg

@@ -7,6 +7,7 @@ list(APPEND SG_ALGORITHMS_SOURCES
   grasping/symmetric_pairs.cc
   grasping/shape_descriptor.cc
   grasping/grasp_selection.cc
+  grasping/pixel_lab.cc
   grasping/support_protrusions.cc
   grasping/object_outline.cc
   grasping/surfel_grasp_selector.cc)

@@ -2,12 +2,15 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "algorithms/grasping/pixel_lab.h"
 
 namespace sg {
 namespace {
@@ -103,27 +106,15 @@ std::vector<std::uint32_t> CandidatePixels(const Frame& frame,
   return out;
 }
 
-// 8-bit OpenCV Lab of the whole frame (L * 255 / 100, a + 128, b + 128), or
-// an empty matrix when the frame has no colours.
-cv::Mat FrameLab8(const Frame& frame) {
-  static_assert(sizeof(Rgb8) == 3);
-  cv::Mat lab;
-  if (frame.colors.size() != frame.size() || frame.size() == 0) return lab;
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
-                    const_cast<Rgb8*>(frame.colors.data()));
-  cv::cvtColor(rgb, lab, cv::COLOR_RGB2Lab);
-  return lab;
-}
-
 // Per-pixel "differs from the plane surfel in colour" (Eq. 2's D_c against
 // the per-channel median of the candidates), 1 per candidate in order.
 std::vector<std::uint8_t> ColourOutliers(
-    const cv::Mat& lab8, const std::vector<std::uint32_t>& candidates,
+    const PixelLab8& lab8, const std::vector<std::uint32_t>& candidates,
     float max_lab) {
-  std::vector<cv::Vec3b> lab(candidates.size());
+  std::vector<std::array<std::uint8_t, 3>> lab(candidates.size());
   int hist[3][256] = {};
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    lab[k] = lab8.ptr<cv::Vec3b>()[candidates[k]];
+    lab[k] = lab8.At(candidates[k]);
     for (int c = 0; c < 3; ++c) ++hist[c][lab[k][c]];
   }
   float median[3] = {0, 0, 0};
@@ -149,8 +140,9 @@ std::vector<std::uint8_t> ColourOutliers(
 }
 
 // Splits the regions of `plane` (a surfel of `owner`) standing above its
-// plane (ProtrusionThresholdM) off as surfels of their own.
-void SplitPlane(const Frame& frame, const cv::Mat& lab8, const Surfel& plane,
+// plane (ProtrusionThresholdM) off as surfels of their own; `lab8` (null:
+// no colour test) for protrusion_colour_lab.
+void SplitPlane(const Frame& frame, const PixelLab8* lab8, const Surfel& plane,
                 const ObjectHypothesis& owner, const GraspOptions& options,
                 SegmentationResult* out, int* count) {
   Eigen::Vector3f n;
@@ -160,9 +152,9 @@ void SplitPlane(const Frame& frame, const cv::Mat& lab8, const Surfel& plane,
   // longer 0.
   const std::vector<std::uint32_t> candidates =
       CandidatePixels(frame, out->surfel_labels, plane, options);
-  const bool colour = options.protrusion_colour_lab > 0.0f && !lab8.empty();
+  const bool colour = lab8 != nullptr;
   const std::vector<std::uint8_t> off_colour =
-      colour ? ColourOutliers(lab8, candidates, options.protrusion_colour_lab)
+      colour ? ColourOutliers(*lab8, candidates, options.protrusion_colour_lab)
              : std::vector<std::uint8_t>();
   cv::Mat mask(frame.height, frame.width, CV_8U, cv::Scalar(0));
   for (std::size_t k = 0; k < candidates.size(); ++k) {
@@ -227,7 +219,8 @@ float SurfelMinorExtentM(const Frame& frame, const Surfel& surfel) {
 Status SplitSupportProtrusions(const Frame& frame,
                                const SegmentationResult& seg,
                                const GraspOptions& options,
-                               SegmentationResult* out, int* count) {
+                               SegmentationResult* out, int* count,
+                               const PointFeatures* features) {
   *out = seg;
   if (count != nullptr) *count = 0;
   if (options.support_protrusion_m <= 0.0f) return Status::Ok();
@@ -239,8 +232,11 @@ Status SplitSupportProtrusions(const Frame& frame,
   }
   std::unordered_map<Label, const Surfel*> by_id;
   for (const Surfel& s : seg.surfels) by_id[s.id] = &s;
-  const cv::Mat lab8 =
-      options.protrusion_colour_lab > 0.0f ? FrameLab8(frame) : cv::Mat();
+  // The colour test reads each candidate's Lab (no full-frame conversion).
+  const PixelLab8 pixel_lab(frame, features);
+  const PixelLab8* lab8 =
+      options.protrusion_colour_lab > 0.0f && pixel_lab.available() ? &pixel_lab
+                                                                    : nullptr;
   for (const ObjectHypothesis& o : seg.objects) {
     const Surfel* plane = nullptr;  // the support's plane: its largest surfel
     if (o.is_support) {

@@ -28,6 +28,7 @@
 #include "algorithms/core/results.h"
 #include "algorithms/core/status.h"
 #include "algorithms/grasping/grasp_options.h"
+#include "algorithms/surfels/point_features.h"
 
 namespace sg {
 
@@ -40,10 +41,14 @@ float SurfelMinorExtentM(const Frame& frame, const Surfel& surfel);
 // support planes (surfel labels MaxLabel()+1, ...; the new surfels appended
 // to out->surfels and their objects to out->objects). Returns the number of
 // regions split off in *count (optional). `seg` is left unchanged; with the
-// option off *out is a plain copy. Fails when sizes disagree.
+// option off *out is a plain copy. `features` (optional): the surfel stage's
+// point features of `frame`, whose Lab the colour test reads (PixelLab8;
+// without them each candidate's colour is converted: the same values).
+// Fails when sizes disagree.
 Status SplitSupportProtrusions(const Frame& frame,
                                const SegmentationResult& seg,
                                const GraspOptions& options,
-                               SegmentationResult* out, int* count = nullptr);
+                               SegmentationResult* out, int* count = nullptr,
+                               const PointFeatures* features = nullptr);
 
 }  // namespace sg

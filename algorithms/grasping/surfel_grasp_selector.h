@@ -9,6 +9,7 @@
 #include "algorithms/core/results.h"
 #include "algorithms/grasping/grasp_options.h"
 #include "algorithms/grasping/grasp_selection.h"
+#include "algorithms/surfels/point_features.h"
 
 namespace sg {
 
@@ -23,6 +24,10 @@ class SurfelGraspSelector : public GraspSelector {
   // says why); errors as SelectGrasps.
   Status Select(const Frame& frame, const SegmentationResult& seg,
                 std::vector<Grasp>* grasps) override;
+  // The same, reusing the surfel stage's point features of `frame` (may be
+  // null): the colour protrusion test reads their Lab (SelectGrasps).
+  Status Select(const Frame& frame, const SegmentationResult& seg,
+                const PointFeatures* features, std::vector<Grasp>* grasps);
 
   const GraspOptions& options() const { return options_; }
   const GraspSelectionStats& last_stats() const { return last_stats_; }

@@ -90,6 +90,11 @@ Status SegmentSurfels(const Frame& frame, const SurfelOptions& options,
 }
 
 Status SurfelSegmenter::Segment(const Frame& frame, SegmentationResult* result) {
+  return Segment(frame, result, nullptr);
+}
+
+Status SurfelSegmenter::Segment(const Frame& frame, SegmentationResult* result,
+                                PointFeatures* features) {
   SurfelStageOutput out;
   Status status = SegmentSurfels(frame, options_, &out);
   if (!status.ok()) return status;
@@ -109,6 +114,7 @@ Status SurfelSegmenter::Segment(const Frame& frame, SegmentationResult* result) 
                 out.refinement.diagnostics.empty() ? "" : "; see refinement diagnostics");
   result->message = message;
   last_refinement_ = std::move(out.refinement);
+  if (features != nullptr) *features = std::move(out.features);
   return Status::Ok();
 }
 

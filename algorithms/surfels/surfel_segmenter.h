@@ -41,6 +41,11 @@ class SurfelSegmenter : public Segmenter {
       : options_(std::move(options)) {}
   std::string name() const override { return "surfels"; }
   Status Segment(const Frame& frame, SegmentationResult* result) override;
+  // The same; with `features` non-null it also receives the stage's point
+  // features of `frame` (moved out, not copied), e.g. for the grasp stage's
+  // colour test (the pipeline).
+  Status Segment(const Frame& frame, SegmentationResult* result,
+                 PointFeatures* features);
   const SurfelOptions& options() const { return options_; }
   // The refinement of the last successful Segment() (cost per iteration or
   // round, termination, diagnostics).

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/grasping/grasp_selection.h"
 #include "algorithms/grouping/surfel_stats.h"
 #include "algorithms/pipeline.h"
 #include "datasets/cornell.h"
@@ -277,6 +278,42 @@ TEST(CornellPipelineDataTest, RealCornellSample) {
   EXPECT_GE(r.summary.point_accuracy, kRealFloorPoint);
   EXPECT_GE(r.summary.orientation_accuracy, kRealFloorOrientation);
   EXPECT_GE(r.summary.rectangle_accuracy, kRealFloorRectangle);
+}
+
+// The colour protrusion test (protrusion_colour_lab 10, the surfelgrasp-
+// colour row of table3_cornell.yaml) on pcd0108, where it changes the top
+// grasp: the pipeline hands the surfel stage's Lab to the grasp stage, and
+// its grasps equal those of the grasp stage converting the colours itself
+// (the pipeline's segmentation, SelectGrasps without features).
+TEST(CornellPipelineDataTest, ColourTestSameGraspsWithTheSurfelStagesLab) {
+  SG_REQUIRE_SHARED_DATA(data);
+  std::unique_ptr<DatasetReader> reader;
+  ASSERT_TRUE(
+      OpenCornellDataset((data / "cornell-sample").string(), {}, &reader).ok());
+  Frame frame;
+  ASSERT_TRUE(reader->Read(8, &frame).ok());
+  ASSERT_EQ(frame.id.substr(0, 7), "pcd0108");
+  MethodOptions colour = CornellMethod();
+  colour.grasping.protrusion_colour_lab = 10.0f;
+  PipelineResult piped;
+  ASSERT_TRUE(SurfelGraspPipeline().Run(frame, colour, &piped).ok());
+  std::vector<Grasp> converted, plain;
+  GraspSelectionStats stats;
+  ASSERT_TRUE(SelectGrasps(frame, piped.segmentation, colour.grasping,
+                           &converted, &stats)
+                  .ok());
+  ASSERT_TRUE(SelectGrasps(frame, piped.segmentation, CornellGraspOptions(),
+                           &plain, &stats)
+                  .ok());
+  ASSERT_FALSE(piped.grasps.empty());
+  ASSERT_EQ(piped.grasps.size(), converted.size());
+  for (std::size_t k = 0; k < converted.size(); ++k) {
+    EXPECT_EQ(piped.grasps[k].p_g, converted[k].p_g) << k;
+    EXPECT_EQ(piped.grasps[k].q_g, converted[k].q_g) << k;
+    EXPECT_EQ(piped.grasps[k].score, converted[k].score) << k;
+  }
+  ASSERT_FALSE(plain.empty());
+  EXPECT_NE(plain.front().p_g, piped.grasps.front().p_g);  // colour matters
 }
 
 constexpr int kGeneratedImages = 20;

@@ -1,5 +1,6 @@
 # The grasp stage; grasp_test_scenes.* renders the analytic test inputs.
-# sg::datasets reads the real osd-learn frames of surfel_grasp_selector_test.
+# sg::datasets reads the real osd-learn frames of surfel_grasp_selector_test;
+# OpenCV is the reference of pixel_lab_test (cvtColor).
 sg_add_test(grasping_tests
   SOURCES
     grasp_test_scenes.cc
@@ -10,6 +11,7 @@ sg_add_test(grasping_tests
     grasp_selection_test.cc
     surfel_grasp_selector_test.cc
     cornell_eval_test.cc
+    pixel_lab_test.cc
     support_protrusions_test.cc
     object_outline_test.cc
-  LIBS sg::algorithms sg::eval sg::datasets)
+  LIBS sg::algorithms sg::eval sg::datasets opencv_core opencv_imgproc)

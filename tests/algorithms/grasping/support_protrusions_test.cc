@@ -5,6 +5,8 @@
 #include <algorithm>
 
 #include "algorithms/grouping/surfel_stats.h"
+#include "algorithms/normals/organized_normals.h"
+#include "algorithms/surfels/point_features.h"
 #include "datasets/synthetic/objects.h"
 #include "datasets/synthetic/test_scenes.h"
 
@@ -204,6 +206,49 @@ TEST(SupportProtrusionsTest, ThinObjectOfAnotherColour) {
   scene.objects.clear();
   const Frame table = synth::RenderTestScene(scene, to);
   EXPECT_EQ(RegionsSplitOff(table, OneSupportSurfel(table), o, &out), 0);
+}
+
+// The colour test with the surfel stage's point features splits the card
+// off exactly as the conversion of every candidate's colour does, also when
+// a third of the pixels lack valid features (their colour is converted);
+// and it does read the features: with every pixel's Lab overwritten by the
+// table's mean colour, the card is no longer found.
+TEST(SupportProtrusionsTest, ColourTestReadsTheSurfelStagesLab) {
+  const synth::TestSceneOptions to = KinectAt90cm();
+  synth::Material blue;
+  blue.albedo = {0.1, 0.15, 0.5};
+  const Frame frame =
+      synth::RenderTestScene(PlateOnTable({0.10, 0.06, 0.001}, blue, to), to);
+  const SegmentationResult seg = OneSupportSurfel(frame);
+  NormalImage normals;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, {}, &normals).ok());
+  PointFeatures features;
+  ASSERT_TRUE(ComputePointFeatures(frame, normals, 5, &features).ok());
+  GraspOptions o;
+  o.support_protrusion_m = 0.01f;
+  o.protrusion_noise_sigmas = 4.0f;
+  o.protrusion_colour_lab = 20.0f;
+  o.protrusion_colour_min_height_m = -1.0f;
+  SegmentationResult converted, read;
+  int n_converted = -1, n_read = -1;
+  ASSERT_TRUE(
+      SplitSupportProtrusions(frame, seg, o, &converted, &n_converted).ok());
+  ASSERT_EQ(n_converted, 1);
+  PointFeatures partial = features;
+  for (std::size_t i = 0; i < frame.size(); i += 3) {
+    partial.valid[i] = 0;
+    partial.lab[i] = Eigen::Vector3f::Constant(NAN);
+  }
+  for (const PointFeatures* f : {&features, &partial}) {
+    ASSERT_TRUE(SplitSupportProtrusions(frame, seg, o, &read, &n_read, f).ok());
+    EXPECT_EQ(n_read, n_converted);
+    EXPECT_EQ(read.surfel_labels.data(), converted.surfel_labels.data());
+  }
+  const Eigen::Vector3f table = seg.surfels.front().mean_lab;
+  for (std::size_t i = 0; i < frame.size(); ++i) features.lab[i] = table;
+  ASSERT_TRUE(
+      SplitSupportProtrusions(frame, seg, o, &read, &n_read, &features).ok());
+  EXPECT_EQ(n_read, 0);
 }
 
 TEST(SupportProtrusionsTest, UnlabelledObjectInsideTheTablesSurfel) {
