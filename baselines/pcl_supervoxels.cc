@@ -1,17 +1,18 @@
 // The one VCCS adapter shared by vccs, lccp and cpc: PCL types stay here.
 #include "baselines/pcl_supervoxels.h"
 
-#include <cstdint>
-#include <exception>
-#include <limits>
-#include <map>
-#include <vector>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/segmentation/cpc_segmentation.h>
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
+
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
 
 #include "baselines/label_objects.h"
 
@@ -138,7 +139,99 @@ void ConfigureLccp(const LccpOptions& o, pcl::LCCPSegmentation<PointT>* lccp) {
                            o.smoothness_threshold);
   lccp->setSanityCheck(o.use_sanity_criterion);
   lccp->setKFactor(static_cast<std::uint32_t>(o.k_factor));
-  lccp->setMinSegmentSize(static_cast<std::uint32_t>(o.min_segment_size));
+  // PCL's own merge of small segments is off: it visits the supervoxels in
+  // the order of its boost::adjacency_list<setS, setS> vertex set, i.e. of
+  // their heap addresses, and its outcome depends on that order (29-31
+  // segments on the real frame_2012... depending only on earlier
+  // allocations, e.g. the length of --out). MergeSmallSegments repeats it
+  // in supervoxel-label order (the order PCL adds the vertices in).
+  lccp->setMinSegmentSize(0);
+}
+
+using SegmentSets = std::map<std::uint32_t, std::set<std::uint32_t>>;
+
+// Segment labels renumbered 1, 2, ... in the order of each segment's first
+// supervoxel label (PCL's doGrouping numbering when its vertex order is the
+// label order), so the labels do not depend on PCL's vertex order either.
+void CanonicalSegmentLabels(std::map<std::uint32_t, std::uint32_t>* sv_to_seg) {
+  std::map<std::uint32_t, std::uint32_t> renumbered;
+  for (auto& [sv, seg] : *sv_to_seg) {
+    const auto it = renumbered.try_emplace(seg, renumbered.size() + 1).first;
+    seg = it->second;
+  }
+}
+
+// PCL's computeSegmentAdjacency over `neighbours` (supervoxel adjacency).
+SegmentSets SegmentNeighbours(std::map<std::uint32_t, std::uint32_t>& sv_to_seg,
+                              const SegmentSets& neighbours) {
+  SegmentSets out;
+  for (const auto& [sv, adjacent] : neighbours) {
+    const std::uint32_t seg = sv_to_seg[sv];
+    for (std::uint32_t n : adjacent) {
+      const std::uint32_t other = sv_to_seg[n];
+      if (other != seg) out[seg].insert(other);
+    }
+  }
+  return out;
+}
+
+// PCL 1.13's LCCPSegmentation::mergeSmallSegments, statement for statement
+// (its quirks included: a segment's supervoxels are moved one visit at a
+// time), with the supervoxels visited in label order. `neighbours`: every
+// supervoxel of the clusters, with its adjacent supervoxels.
+void MergeSmallSegments(std::uint32_t min_size, const SegmentSets& neighbours,
+                        std::map<std::uint32_t, std::uint32_t>* sv_to_seg) {
+  if (min_size == 0) return;
+  std::map<std::uint32_t, std::uint32_t>& seg_of = *sv_to_seg;
+  SegmentSets members;
+  for (const auto& [sv, seg] : seg_of) members[seg].insert(sv);
+  SegmentSets adjacent = SegmentNeighbours(seg_of, neighbours);
+  std::set<std::uint32_t> filtered;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (const auto& [sv, unused] : neighbours) {
+      const std::uint32_t current = seg_of[sv];
+      std::uint32_t largest = current;
+      std::size_t largest_size = members[current].size();
+      if (adjacent[current].empty()) continue;
+      if (members[current].size() > min_size) continue;
+      again = true;
+      for (std::uint32_t n : adjacent[current]) {
+        if (members[n].size() >= largest_size) {
+          largest = n;
+          largest_size = members[n].size();
+        }
+      }
+      if (largest == current || filtered.count(largest) > 0) continue;
+      seg_of[sv] = largest;
+      filtered.insert(current);
+      for (std::uint32_t m : members[current]) members[largest].insert(m);
+    }
+    for (std::uint32_t f : filtered) members.erase(f);
+    adjacent = SegmentNeighbours(seg_of, neighbours);
+  }
+}
+
+// The supervoxel adjacency as sets, one entry per supervoxel of `run`.
+SegmentSets SupervoxelNeighbours(const SupervoxelRun& run) {
+  SegmentSets out;
+  for (const auto& [sv, unused] : run.clusters) out[sv];
+  for (const auto& [a, b] : run.adjacency) {
+    if (a == b || !run.clusters.count(a) || !run.clusters.count(b)) continue;
+    out[a].insert(b);
+    out[b].insert(a);
+  }
+  return out;
+}
+
+// PCL's segment map made independent of its vertex order: canonical
+// labels, then the small segments merged (min_segment_size).
+void FinishSegments(const SupervoxelRun& run, const LccpOptions& o,
+                    std::map<std::uint32_t, std::uint32_t>* sv_to_seg) {
+  CanonicalSegmentLabels(sv_to_seg);
+  MergeSmallSegments(static_cast<std::uint32_t>(o.min_segment_size),
+                     SupervoxelNeighbours(run), sv_to_seg);
 }
 
 }  // namespace
@@ -166,6 +259,7 @@ Status LccpSegmenter::Segment(const Frame& frame, SegmentationResult* result) {
     lccp.setInputSupervoxels(run.clusters, run.adjacency);
     lccp.segment();
     lccp.getSupervoxelToSegmentMap(segment_of);
+    FinishSegments(run, options_, &segment_of);
     return Status::Ok();
   }));
   SG_RETURN_IF_ERROR(WriteSegments(frame, run, segment_of, result));
@@ -196,6 +290,7 @@ Status CpcSegmenter::Segment(const Frame& frame, SegmentationResult* result) {
     cpc.setInputSupervoxels(run.clusters, run.adjacency);
     cpc.segment();
     cpc.getSupervoxelToSegmentMap(segment_of);
+    FinishSegments(run, options_.lccp, &segment_of);
     return Status::Ok();
   }));
   SG_RETURN_IF_ERROR(WriteSegments(frame, run, segment_of, result));

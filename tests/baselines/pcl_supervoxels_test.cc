@@ -2,9 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <memory>
+#include <random>
+#include <vector>
 
+#include "datasets/frame_loader.h"
 #include "tests/baselines/baseline_scenes.h"
+#include "tests/support/test_data.h"
 
 namespace sg::baselines {
 namespace {
@@ -111,6 +117,34 @@ TEST(LccpSegmenterTest, IsDeterministic) {
   ASSERT_TRUE(LccpSegmenter().Segment(Boxes(), &a).ok());
   ASSERT_TRUE(LccpSegmenter().Segment(Boxes(), &b).ok());
   EXPECT_EQ(a.surfel_labels.data(), b.surfel_labels.data());
+  EXPECT_EQ(a.object_labels.data(), b.object_labels.data());
+}
+
+// PCL visits LCCP's supervoxels in the order of their heap addresses (a
+// boost::adjacency_list<setS, setS>), and its small-segment merge depends on
+// that order: the real frame_2012... gave 29, 30 or 31 segments depending
+// only on earlier allocations (the length of `process --out`). With the
+// merge done in supervoxel-label order (pcl_supervoxels.cc), a run after
+// the heap was riddled with holes of every small size gives the same
+// labels as a run on a fresh heap.
+TEST(LccpSegmenterTest, SameLabelsWhateverTheHeapLayout) {
+  SG_REQUIRE_SHARED_DATA(data);
+  Frame frame;
+  ASSERT_TRUE(
+      LoadFrame((data / "real" / "frame_20121214T142256.332395.pcd").string(),
+                &frame)
+          .ok());
+  SegmentationResult a, b;
+  ASSERT_TRUE(LccpSegmenter().Segment(frame, &a).ok());
+  // Blocks of 16..272 bytes, every other one freed, in shuffled order.
+  std::vector<std::unique_ptr<char[]>> blocks(20000);
+  std::mt19937 rng(7);
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+    blocks[k] = std::make_unique<char[]>(16 + 16 * (rng() % 17));
+  std::shuffle(blocks.begin(), blocks.end(), rng);
+  for (std::size_t k = 0; k < blocks.size(); k += 2) blocks[k].reset();
+  ASSERT_TRUE(LccpSegmenter().Segment(frame, &b).ok());
+  EXPECT_EQ(a.objects.size(), b.objects.size());
   EXPECT_EQ(a.object_labels.data(), b.object_labels.data());
 }
 
