@@ -1,18 +1,18 @@
 // The one VCCS adapter shared by vccs, lccp and cpc: PCL types stay here.
 #include "baselines/pcl_supervoxels.h"
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/segmentation/cpc_segmentation.h>
-#include <pcl/segmentation/lccp_segmentation.h>
-#include <pcl/segmentation/supervoxel_clustering.h>
-
 #include <cstdint>
 #include <exception>
 #include <limits>
 #include <map>
 #include <set>
 #include <vector>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/cpc_segmentation.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 
 #include "baselines/label_objects.h"
 
