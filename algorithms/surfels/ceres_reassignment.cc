@@ -1,6 +1,7 @@
 #include "algorithms/surfels/ceres_refinement.h"
 
 #include <algorithm>
+#include <cstring>
 
 // The reassignment of boundary points of CeresRefiner (ceres_refiner.h):
 // the boundary list, the seeds of a round, the least-cost candidate and the
@@ -46,9 +47,13 @@ void Refinement::CollectBoundary(const std::vector<std::uint8_t>& live_label) {
     have_boundary_ = true;
     return;
   }
-  std::vector<std::uint32_t> pool;
+  // The union is marked in queued_ and read back in raster order by a scan
+  // of the marks, 8 bytes at a time (the marks are sparse): the same sorted,
+  // duplicate-free list as sorting it, at a fraction of the cost.
+  std::size_t lo = labels_.size(), hi = 0;
   auto add = [&](std::uint32_t i) {
-    if (!queued_[i]) queued_[i] = 1, pool.push_back(i);
+    queued_[i] = 1;
+    lo = std::min<std::size_t>(lo, i), hi = std::max<std::size_t>(hi, i + 1);
   };
   for (const std::uint32_t i : boundary_) add(i);
   for (const std::uint32_t i : moved_) {
@@ -59,11 +64,24 @@ void Refinement::CollectBoundary(const std::vector<std::uint8_t>& live_label) {
     if (v > 0) add(i - w);
     if (v + 1 < h) add(i + w);
   }
-  std::sort(pool.begin(), pool.end());
   boundary_.clear();
-  for (const std::uint32_t i : pool) {
-    queued_[i] = 0;
-    if (is_boundary(i, static_cast<int>(i % w), static_cast<int>(i / w))) boundary_.push_back(i);
+  std::uint8_t* mark = queued_.data();
+  for (std::size_t i = lo; i < hi;) {
+    if (i + 8 <= hi) {
+      std::uint64_t word;
+      std::memcpy(&word, mark + i, sizeof(word));
+      if (word == 0) {
+        i += 8;
+        continue;
+      }
+    }
+    const std::size_t end = std::min(hi, i + 8);
+    for (; i < end; ++i) {
+      if (!mark[i]) continue;
+      mark[i] = 0;
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      if (is_boundary(i, u, v)) boundary_.push_back(static_cast<std::uint32_t>(i));
+    }
   }
 }
 

@@ -57,52 +57,32 @@ void Refinement::Diagnose(int round, Label k, const std::string& what) {
 
 // Stride samples of the dirty surfels in raster order: slot j of a surfel
 // with n points and m slots takes its floor((j + 1/2) n / m)-th point (points
-// repeat when the surfel shrank below m).
+// repeat when the surfel shrank below m). The per-row counts (row_count_)
+// locate the row of each slot's point; only that row is scanned, for that
+// surfel's label (until session 6 every row holding any slot was scanned
+// for every surfel: same samples, ~5x the work).
 void Refinement::GatherSamples() {
-  std::vector<std::size_t> seen(surfels_.size(), 0), slot(surfels_.size(), 0);
-  // need[k]: surfel k is sampled in this pass (label 0 never is); a byte
-  // table keeps the per-pixel test of the raster pass to one load.
-  std::vector<std::uint8_t> need(surfels_.size(), 0);
-  bool any = false;
-  for (std::size_t k = 1; k < surfels_.size(); ++k) {
-    const SurfelState& s = surfels_[k];
-    need[k] = s.dirty && !s.frozen && s.fitter;
-    any |= need[k] != 0;
-  }
-  if (!any) return;
-  // next[k]: raster position (within surfel k) of its next slot's point.
-  auto target = [&](std::size_t k) {
-    const SurfelState& s = surfels_[k];
-    const std::size_t m = s.sample.size();
-    return slot[k] < m ? (2 * slot[k] + 1) * s.count / (2 * m) : s.count;
-  };
-  std::vector<std::size_t> next(surfels_.size(), 0);
-  for (std::size_t k = 1; k < surfels_.size(); ++k) {
-    if (need[k]) next[k] = target(k);
-  }
-  std::vector<Label> sampled;
-  for (std::size_t k = 1; k < surfels_.size(); ++k) {
-    if (need[k]) sampled.push_back(static_cast<Label>(k));
-  }
-  const int w = labels_.width(), h = labels_.height();
+  const std::size_t w = static_cast<std::size_t>(labels_.width());
+  const std::size_t h = static_cast<std::size_t>(labels_.height());
   const Label* labels = labels_.data().data();
-  for (int v = 0; v < h; ++v) {
-    // A row holding no slot's point only advances the counts (row_count_).
-    bool hit = false;
-    for (const Label k : sampled) hit |= seen[k] + row_count_[k * h + v] > next[k];
-    if (!hit) {
-      for (const Label k : sampled) seen[k] += row_count_[k * h + v];
-      continue;
-    }
-    for (std::size_t i = static_cast<std::size_t>(v) * w, end = i + w; i < end; ++i) {
-      const Label k = labels[i];
-      if (!need[k]) continue;
-      if (seen[k]++ != next[k]) continue;
-      SurfelState& s = surfels_[k];
-      do {
-        s.sample[slot[k]++] = static_cast<std::uint32_t>(i);
-        next[k] = target(k);
-      } while (next[k] == seen[k] - 1);
+  for (std::size_t k = 1; k < surfels_.size(); ++k) {
+    SurfelState& s = surfels_[k];
+    if (!s.dirty || s.frozen || !s.fitter) continue;
+    const std::size_t m = s.sample.size();
+    const std::uint32_t* rows = &row_count_[k * h];
+    std::size_t v = 0, before = 0;  // row of the slot; points of k in rows < v
+    std::size_t row = h, pos = 0, rank = 0;  // scan cursor: row, pixel, rank there
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t t = (2 * j + 1) * s.count / (2 * m);
+      while (before + rows[v] <= t) before += rows[v++];
+      if (row != v) row = v, pos = v * w, rank = 0;
+      const std::size_t r = t - before;  // rank of the point within row v
+      for (;; ++pos) {
+        if (labels[pos] != k) continue;
+        if (rank == r) break;
+        ++rank;
+      }
+      s.sample[j] = static_cast<std::uint32_t>(pos);
     }
   }
 }
