@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace sg {
 
@@ -32,6 +33,10 @@ int BoundaryCandidates::Find(const LabelImage& labels, int u, int v, Label own,
   const Label* lab = labels.data().data();
   int n = 0;
   cand[n++] = own;
+  // Labels below 64 already among the candidates, as bits: one test instead
+  // of a loop over the candidates for each patch pixel of another surfel
+  // (larger labels take the loop).
+  std::uint64_t known_bits = 0;
   for (int dv = dv0; dv <= dv1; ++dv) {
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(centre) + std::ptrdiff_t{dv} * w;
     const float* dist_px = &patch_px_[(dv + r) * side + r];
@@ -39,12 +44,17 @@ int BoundaryCandidates::Find(const LabelImage& labels, int u, int v, Label own,
       const Label l = lab[row + du];
       if (l == own || l == kUnlabeled) continue;
       if (excluded != nullptr && excluded[l]) continue;
-      bool known = false;
-      for (int c = 1; c < n && !known; ++c) known = cand[c] == l;
-      if (known) continue;
+      if (l < 64) {
+        if ((known_bits >> l) & 1u) continue;
+      } else {
+        bool known = false;
+        for (int c = 1; c < n && !known; ++c) known = cand[c] == l;
+        if (known) continue;
+      }
       const float t = std::max(adjacency_m_, dist_px[du] * footprint + step);
       if ((frame_.points[row + du] - p).squaredNorm() < t * t) {
         cand[n++] = l;
+        if (l < 64) known_bits |= std::uint64_t{1} << l;
         if (n == kMaxCandidates) return n;
       }
     }
