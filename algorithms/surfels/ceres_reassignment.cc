@@ -26,6 +26,7 @@ void Refinement::CollectBoundary(const std::vector<std::uint8_t>& live_label) {
   if (!have_boundary_) {
     // Interior pixels (not on the image border) need no bounds tests; the
     // border ones take is_boundary(). Same list, same raster order.
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(w), 0);
     for (int v = 0; v < h; ++v) {
       const std::size_t row = static_cast<std::size_t>(v) * w;
       if (v == 0 || v + 1 == h || w < 3) {
@@ -34,12 +35,18 @@ void Refinement::CollectBoundary(const std::vector<std::uint8_t>& live_label) {
         continue;
       }
       if (is_boundary(row, 0, v)) boundary_.push_back(static_cast<std::uint32_t>(row));
-      for (std::size_t i = row + 1, end = row + w - 1; i < end; ++i) {
-        const Label l = lab[i];
-        if (!live_label[l]) continue;
-        auto other = [&](Label m) { return m != kUnlabeled && m != l; };
-        if (other(lab[i - 1]) || other(lab[i + 1]) || other(lab[i - w]) || other(lab[i + w]))
-          boundary_.push_back(static_cast<std::uint32_t>(i));
+      // The neighbour test branch-free over the inner columns (the compiler
+      // vectorises it) into mask, then the live test on the few hits.
+      const Label* __restrict c = lab + row;
+      for (int u = 1; u + 1 < w; ++u) {
+        const Label l = c[u];
+        const Label a = c[u - 1], b = c[u + 1], up = c[u - w], dn = c[u + w];
+        mask[u] = static_cast<std::uint8_t>(
+            ((a != kUnlabeled) & (a != l)) | ((b != kUnlabeled) & (b != l)) |
+            ((up != kUnlabeled) & (up != l)) | ((dn != kUnlabeled) & (dn != l)));
+      }
+      for (int u = 1; u + 1 < w; ++u) {
+        if (mask[u] && live_label[c[u]]) boundary_.push_back(static_cast<std::uint32_t>(row + u));
       }
       const std::size_t last = row + w - 1;
       if (is_boundary(last, w - 1, v)) boundary_.push_back(static_cast<std::uint32_t>(last));
@@ -94,26 +101,26 @@ void Refinement::Seed(std::vector<std::pair<std::uint32_t, int>>* queue) {
   if (!restrict_seeds_) {
     for (const std::uint32_t i : boundary_) queue->emplace_back(i, 0);
   } else {
-    for (const std::uint32_t i : moved_) {  // near_: within r of a move
-      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv)
-        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu)
-          near_[static_cast<std::size_t>(vv) * w + uu] = 1;
-    }
+    // near_ marks the moved pixels; a boundary point is a seed when its
+    // sigma x sigma patch holds a moved pixel or a pixel of a refit surfel
+    // (one scan of its patch; the same seeds as marking every moved pixel's
+    // patch, at a third of the cost when the moves are dense).
+    for (const std::uint32_t i : moved_) near_[i] = 1;
+    const Label* lab = labels_.data().data();
+    const std::uint8_t* moved = near_.data();
     for (const std::uint32_t i : boundary_) {
-      bool seed = near_[i] != 0;
-      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r) && !seed; ++vv)
-        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r) && !seed; ++uu)
-          seed = refit_[labels_.at(uu, vv)] != 0;
+      bool seed = refit_[lab[i]] != 0;
+      if (!seed) {
+        const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+        const int u0 = std::max(0, u - r), u1 = std::min(w - 1, u + r);
+        for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r) && !seed; ++vv) {
+          const std::size_t row = static_cast<std::size_t>(vv) * w;
+          for (int uu = u0; uu <= u1; ++uu) seed |= (moved[row + uu] | refit_[lab[row + uu]]) != 0;
+        }
+      }
       if (seed) queue->emplace_back(i, 0);
     }
-    for (const std::uint32_t i : moved_) {
-      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv)
-        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu)
-          near_[static_cast<std::size_t>(vv) * w + uu] = 0;
-    }
+    for (const std::uint32_t i : moved_) near_[i] = 0;
   }
   for (const auto& [i, depth] : *queue) queued_[i] = 1;
 }
@@ -133,7 +140,11 @@ Label Refinement::BestCandidate(std::size_t i, Label own, const Label* cand, int
     const float geo = ScaledSquaredResidual(s.model, p, np, inv_sd, opt_);
     if (!(geo <= inlier2)) continue;
     if (best_cost < 0.0f) best_cost = PointCost(i, own);
-    const float e = RobustRho(opt_.loss, geo) + opt_.colour_weight * ColourCost(i, s);
+    // The colour term is >= 0 (colour_weight >= 0): a candidate whose
+    // geometric term alone reaches the best cost cannot win.
+    const float g = RobustRho(opt_.loss, geo);
+    if (!(g < best_cost)) continue;
+    const float e = g + opt_.colour_weight * ColourCost(i, s);
     if (e < best_cost) best_cost = e, best = cand[c];
   }
   return best;
