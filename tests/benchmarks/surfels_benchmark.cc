@@ -153,12 +153,23 @@ void BM_CeresRefine(benchmark::State& state) {
   options.refinement.method = RefinementMethod::kCeres;
   const RefinementInput input{p.frame, &p.out.normals, &p.out.features, &options};
   const auto refiner = MakeSurfelRefiner(RefinementMethod::kCeres);
-  RefinementSummary summary;
+  RefinementSummary summary, first_summary;
+  LabelImage first;  // the first iteration's result: every later one must equal it
+  bool repeatable = true;
   for (auto _ : state) {
     LabelImage labels = p.out.initial_labels;
     if (!refiner->Refine(input, &labels, &summary, {}).ok()) state.SkipWithError("refine failed");
     benchmark::DoNotOptimize(labels.data().data());
+    state.PauseTiming();
+    if (first.empty()) {
+      first = labels, first_summary = summary;
+    } else {
+      repeatable &= labels.data() == first.data() &&
+                    summary.cost_history == first_summary.cost_history;
+    }
+    state.ResumeTiming();
   }
+  if (!repeatable) state.SkipWithError("repeated refinements of one frame differ");
   state.counters["rounds"] = summary.iterations;
   state.counters["failed_fits"] = static_cast<double>(summary.diagnostics.size());
 }
