@@ -16,4 +16,9 @@ methods:
     set: {run_grasping: false}
     sweep:
       refinement: [none, annealing, ceres]
+  # The Ceres refiner with N_max = 5 rounds instead of the default 3
+  # (the quality/time trade of surfel_options.h's max_rounds).
+  - name: surfelgrasp
+    label: surfelgrasp-ceres-5-rounds
+    set: {run_grasping: false, refinement: ceres, refinement.ceres.max_rounds: 5}
 metrics: [boundary_recall, undersegmentation, osd_precision_recall]

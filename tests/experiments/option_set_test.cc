@@ -30,8 +30,8 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
   EXPECT_EQ(o.refinement().method, RefinementMethod::kCeres);
   ASSERT_TRUE(SetOption("refinement.ceres.loss", "huber", &run).ok());
   EXPECT_EQ(o.refinement().ceres.loss, RobustLoss::kHuber);
-  ASSERT_TRUE(SetOption("refinement.ceres.max_rounds", "3", &run).ok());
-  EXPECT_EQ(o.refinement().ceres.max_rounds, 3);
+  ASSERT_TRUE(SetOption("refinement.ceres.max_rounds", "7", &run).ok());
+  EXPECT_EQ(o.refinement().ceres.max_rounds, 7);
   ASSERT_TRUE(
       SetOption("refinement.ceres.distance_scale_m", "0.002", &run).ok());
   EXPECT_FLOAT_EQ(o.refinement().ceres.distance_scale_m, 0.002f);
