@@ -61,12 +61,12 @@ struct ComparatorOptions {
 // zeta's scales are RefinementOptions' (adjacency_m, lab_scale,
 // beta_scale_rad).
 struct CeresRefinementOptions {
-  // N_max: rounds of reassignment + refit after the initial fit. 3, not 5:
-  // on osd-learn rounds 4-5 add 0.23 points of 3D boundary recall (0.9407 ->
-  // 0.9430) and 0.2 of object recall, and on the frames where they run
-  // (fronts between near-coplanar surfels of one table; method_notes,
-  // "Ceres refinement") they cost 40 % of the refinement's time.
-  int max_rounds = 3;
+  // N_max: rounds of reassignment + refit after the initial fit. 2, not 5:
+  // on osd-learn rounds 3-5 add 0.3 points of 3D boundary recall (0.9400 ->
+  // 0.9430; none 0.9325) and 0.3 of object recall, and on the frames where
+  // they run (fronts between near-coplanar surfels of one table;
+  // method_notes, "Ceres refinement") they cost half the refinement's time.
+  int max_rounds = 2;
   // Stop when the total cost E changes by less than epsilon * E (relative),
   // or when a round moves fewer than min_moved_fraction of the boundary
   // points (all live boundary points at the round's start).

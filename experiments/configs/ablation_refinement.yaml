@@ -16,7 +16,7 @@ methods:
     set: {run_grasping: false}
     sweep:
       refinement: [none, annealing, ceres]
-  # The Ceres refiner with N_max = 5 rounds instead of the default 3
+  # The Ceres refiner with N_max = 5 rounds instead of the default 2
   # (the quality/time trade of surfel_options.h's max_rounds).
   - name: surfelgrasp
     label: surfelgrasp-ceres-5-rounds

@@ -72,18 +72,18 @@ TEST(ProcessCommandTest, CeresRefinerWritesItsCostPerRound) {
   const std::string out = dir.File("out");
   const testing::CliResult r = testing::RunCli(
       {"process", input, "--out", out, "--set", "refinement=ceres", "--set",
-       "refinement.ceres.max_rounds=2"},
+       "refinement.ceres.max_rounds=4"},
       dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ExpectOutputs(out, 640, 480);
   const YAML::Node report = YAML::LoadFile(out + "/report.json");
   EXPECT_EQ(report["options"]["refinement"]["method"].as<std::string>(), "ceres");
-  EXPECT_EQ(report["options"]["refinement"]["ceres"]["max_rounds"].as<int>(), 2);
+  EXPECT_EQ(report["options"]["refinement"]["ceres"]["max_rounds"].as<int>(), 4);
   const YAML::Node refinement = report["refinement"];
   EXPECT_EQ(refinement["refiner"].as<std::string>(), "ceres");
   ASSERT_TRUE(refinement["cost_history"].IsSequence());
   EXPECT_EQ(refinement["cost_history"].size(), refinement["iterations"].as<std::size_t>());
-  EXPECT_LE(refinement["iterations"].as<int>(), 2);
+  EXPECT_LE(refinement["iterations"].as<int>(), 4);
   EXPECT_GT(refinement["initial_cost"].as<double>(), 0.0);
   EXPECT_TRUE(refinement["diagnostics"].IsSequence());
   EXPECT_EQ(report["objects"].as<int>(), 3);
