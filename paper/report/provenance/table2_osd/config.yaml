@@ -29,10 +29,13 @@ methods:
   # modes >= 70 deg apart, surfels.normal_split.wide_crease, session 5)
   # plus co-planarity for the parts of an object split by an occluder
   # (grouping.coplanarity.occluded_parts, method_notes "Sec. 3.2 Grouping",
-  # sessions 4-5).
+  # sessions 4-5), plus tangent planes for curved surfels in the convexity
+  # test (grouping.convexity.tangent_planes: pieces of a bowl's or pot's
+  # inside join, session 6). Parameters chosen on osd-learn, the only OSD
+  # split here.
   - name: surfelgrasp
     label: surfelgrasp-variant
-    set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true}
+    set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true, grouping.convexity.tangent_planes: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc
