@@ -154,6 +154,13 @@ synth::Scene PlateOnTable(const Eigen::Vector3d& size_m,
   return scene;
 }
 
+// A 10 x 6 cm dark blue card 1 mm thick on the grey table (PlateOnTable).
+synth::Scene BlueCardOnTable(const synth::TestSceneOptions& to) {
+  synth::Material blue;
+  blue.albedo = {0.1, 0.15, 0.5};
+  return PlateOnTable({0.10, 0.06, 0.001}, blue, to);
+}
+
 TEST(SupportProtrusionsTest, FlatObjectAboveTheSensorNoise) {
   // A 10 x 6 cm plate 6 mm thick on the table at ~0.9 m with the Kinect
   // sensor model (axial noise 1.425e-3 z^2 = 1.2 mm, quantisation,
@@ -184,9 +191,7 @@ TEST(SupportProtrusionsTest, ThinObjectOfAnotherColour) {
   // test alone finds nothing; its Lab distance from the table's median
   // colour (Eq. 2's D_c) finds it; the table alone gives no region.
   const synth::TestSceneOptions to = KinectAt90cm();
-  synth::Material blue;
-  blue.albedo = {0.1, 0.15, 0.5};
-  synth::Scene scene = PlateOnTable({0.10, 0.06, 0.001}, blue, to);
+  synth::Scene scene = BlueCardOnTable(to);
   const Frame frame = synth::RenderTestScene(scene, to);
   const SegmentationResult seg = OneSupportSurfel(frame);
   GraspOptions o;
@@ -215,10 +220,7 @@ TEST(SupportProtrusionsTest, ThinObjectOfAnotherColour) {
 // table's mean colour, the card is no longer found.
 TEST(SupportProtrusionsTest, ColourTestReadsTheSurfelStagesLab) {
   const synth::TestSceneOptions to = KinectAt90cm();
-  synth::Material blue;
-  blue.albedo = {0.1, 0.15, 0.5};
-  const Frame frame =
-      synth::RenderTestScene(PlateOnTable({0.10, 0.06, 0.001}, blue, to), to);
+  const Frame frame = synth::RenderTestScene(BlueCardOnTable(to), to);
   const SegmentationResult seg = OneSupportSurfel(frame);
   NormalImage normals;
   ASSERT_TRUE(EstimateOrganizedNormals(frame, {}, &normals).ok());
