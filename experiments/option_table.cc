@@ -90,6 +90,11 @@ void AddSurfelFields(std::vector<OptionField>* t) {
                    SG_METHOD_OPT(surfels.normals.min_half_window_px), 1, 100));
   t->push_back(Num("normals.max_half_window_px",
                    SG_METHOD_OPT(surfels.normals.max_half_window_px), 1, 100));
+  t->push_back(Num("normals.target_noise_rad",
+                   SG_METHOD_OPT(surfels.normals.target_noise_rad), 0.0f, 1.0f));
+  t->push_back(Num("normals.axial_noise_per_m",
+                   SG_METHOD_OPT(surfels.normals.axial_noise_per_m), 1e-6f,
+                   1.0f));
   t->push_back(Num("normals.max_depth_change_factor",
                    SG_METHOD_OPT(surfels.normals.max_depth_change_factor),
                    1e-5f, 10.0f));

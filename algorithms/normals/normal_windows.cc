@@ -152,6 +152,7 @@ struct RowWindows {
   int width = 0;
   int min_half = 1, max_half = 1;
   float radius_px_at_1m = 0;
+  float noise_px2_per_m = 0;  // (k + 1/2)^2 per metre of depth; 0: off
   // min_count[h]: a window of half-size h needs more than this many valid
   // points, max(3, min_valid_fraction * (2h + 1)^2) (double, as compared).
   double min_count[kMaxHalfWindowPx + 1];
@@ -179,19 +180,23 @@ struct RowScratch {
 };
 
 // Pass 0 of an output row, vectorised across pixels: the depth-dependent
-// half-size round(radius_px_at_1m / z) clamped to [min_half, max_half]
-// (round-half-up of a positive value, = lround here, without a libm call),
-// 0 where the point is invalid. The clamp is done in float before the
-// conversion (the same integer for every finite quotient, and no
-// out-of-range conversion for a depth near 0).
+// half-size round(max(radius_px_at_1m / z, sqrt(noise_px2_per_m * z) - 1/2))
+// clamped to [min_half, max_half] (round-half-up of a positive value,
+// = lround here, without a libm call), 0 where the point is invalid. The
+// clamp is done in float before the conversion (the same integer for every
+// finite quotient, and no out-of-range conversion for a depth near 0).
+// noise_px2_per_m = 0 (no noise-adaptive window) gives -1/2 for the second
+// term, so the metric window's bits are unchanged.
 SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radius_px_at_1m,
-                                 int min_half, int max_half, std::int32_t* __restrict half) {
+                                 float noise_px2_per_m, int min_half, int max_half,
+                                 std::int32_t* __restrict half) {
   const float lo = static_cast<float>(min_half), hi = static_cast<float>(max_half);
   for (int u = 0; u < w; ++u) {
     const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
     // Frame::IsValidPoint without the short-circuit, so it vectorises.
     const int valid = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
-    const float q = std::min(std::max(radius_px_at_1m / z + 0.5f, lo), hi);
+    const float noise_half = std::sqrt(std::max(noise_px2_per_m * z, 0.0f)) - 0.5f;
+    const float q = std::min(std::max(std::max(radius_px_at_1m / z, noise_half) + 0.5f, lo), hi);
     half[u] = valid != 0 ? static_cast<std::int32_t>(q) : 0;
   }
 }
@@ -263,6 +268,12 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
   g.width = w;
   g.min_half = options.min_half_window_px, g.max_half = options.max_half_window_px;
   g.radius_px_at_1m = options.support_radius_m * frame.intrinsics.fx_px;
+  // (k + 1/2)^2 = sqrt(3) sigma_z fx / (2 z target) with sigma_z = c z^2
+  // (NormalOptions::target_noise_rad).
+  g.noise_px2_per_m = options.target_noise_rad > 0
+                          ? std::sqrt(3.0f) * options.axial_noise_per_m *
+                                frame.intrinsics.fx_px / (2.0f * options.target_noise_rad)
+                          : 0.0f;
   for (int half = 0; half <= g.max_half; ++half) {
     const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
     g.min_count[half] = std::max(3.0, options.min_valid_fraction * area);
@@ -277,7 +288,8 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     const std::size_t row = static_cast<std::size_t>(v) * w;
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     const float* xyz = frame.points[row].data();
-    RowHalfSizes(w, xyz, g.radius_px_at_1m, g.min_half, g.max_half, scratch.half.data());
+    RowHalfSizes(w, xyz, g.radius_px_at_1m, g.noise_px2_per_m, g.min_half, g.max_half,
+                 scratch.half.data());
     WindowSums(g, row, &scratch, fill->Waiting());
     RowNormalsFromCovariance(w, scratch.cov.data(), scratch.has_window.data(), xyz,
                              scratch.normal.data(), out->normals[row].data(),

@@ -26,6 +26,10 @@ bool NormalOptions::IsValid(std::string* why) const {
   if (max_half_window_px < min_half_window_px ||
       max_half_window_px > normals_detail::kMaxHalfWindowPx)
     return fail("normals.max_half_window_px must be in [min_half_window_px, 50]");
+  if (!(target_noise_rad >= 0 && target_noise_rad <= 1))
+    return fail("normals.target_noise_rad must be in [0, 1] (0: off)");
+  if (!(axial_noise_per_m > 0 && axial_noise_per_m <= 1))
+    return fail("normals.axial_noise_per_m must be in (0, 1]");
   if (!(max_depth_change_factor > 0))
     return fail("normals.max_depth_change_factor must be > 0");
   if (!(min_valid_fraction > 0 && min_valid_fraction <= 1))

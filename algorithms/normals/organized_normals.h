@@ -28,6 +28,21 @@ struct NormalOptions {
   float support_radius_m = 0.005f;
   int min_half_window_px = 1;  // smallest half-size (3x3 window)
   int max_half_window_px = 6;  // largest half-size (13x13 window)
+  // Noise-adaptive window (not in the paper, which does not say how normals
+  // are estimated; paper/method_notes.md "Far range: the noise-adaptive
+  // normal window"). When > 0, the half-size is at least
+  //   k_noise(z) = sqrt(sqrt(3) * axial_noise_per_m * fx * z / (2 * target_noise_rad)) - 1/2,
+  // the half-size at which the least-squares plane of a (2k + 1)^2 window
+  // with iid axial noise sigma_z = axial_noise_per_m * z^2 at pixel spacing
+  // z / fx has a tilt standard deviation of target_noise_rad
+  // (sqrt(3) sigma_z / (s (2k + 1) sqrt(k (k + 1))) ~ sqrt(3) sigma_z / (2 s (k + 1/2)^2)).
+  // The metric window alone (0, the default) leaves 2 px at 1-1.5 m, where
+  // the normals' noise (6 deg median on generated WRGBD-like frames) shatters
+  // the comparator of Eq. 1-2. Then clamped as above.
+  float target_noise_rad = 0.0f;
+  // Kinect v1 axial noise: sigma_z = axial_noise_per_m * z^2 (1/m;
+  // Khoshelham & Elberink 2012). Only read when target_noise_rad > 0.
+  float axial_noise_per_m = 1.425e-3f;
   // Two 4-neighbours whose depths differ by more than
   // max_depth_change_factor * z form a depth discontinuity (unitless, like
   // PCL's IntegralImageNormalEstimation::setMaxDepthChangeFactor).

@@ -22,6 +22,10 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
   EXPECT_FLOAT_EQ(o.surfels.comparator.threshold, 2.5f);
   ASSERT_TRUE(SetOption("normals.support_radius_m", "0.01", &run).ok());
   EXPECT_FLOAT_EQ(o.normals().support_radius_m, 0.01f);
+  ASSERT_TRUE(SetOption("normals.target_noise_rad", "0.04", &run).ok());
+  EXPECT_FLOAT_EQ(o.normals().target_noise_rad, 0.04f);
+  ASSERT_TRUE(SetOption("normals.axial_noise_per_m", "2e-3", &run).ok());
+  EXPECT_FLOAT_EQ(o.normals().axial_noise_per_m, 0.002f);
   ASSERT_TRUE(SetOption("refinement", "none", &run).ok());
   EXPECT_EQ(o.refinement().method, RefinementMethod::kNone);
   ASSERT_TRUE(SetOption("refinement.method", "annealing", &run).ok());
@@ -132,6 +136,8 @@ TEST(OptionSetTest, BadValuesAndRangesNameTheKey) {
       {"surfels.comparator.threshold", "1e300", "is not a valid float"},
       {"surfels.comparator.threshold", "-1", "out of range"},
       {"refinement.cooling", "1.5", "out of range [0, 1]"},
+      {"normals.target_noise_rad", "-0.01", "out of range [0, 1]"},
+      {"normals.axial_noise_per_m", "0", "out of range"},
       {"refinement.seed", "-1", "is not a valid uint"},
       {"grouping.use_coplanarity", "yes", "is not a bool"},
       {"refinement", "simplex", "is not one of none|annealing|ceres"},

@@ -113,12 +113,17 @@ NormalImage PlainNormals(const Frame& frame, const NormalOptions& o) {
   out.curvature.assign(frame.size(), kNaN);
   std::vector<char> pending(frame.size(), 0);
   const float radius_px = o.support_radius_m * frame.intrinsics.fx_px;
+  const float noise_px2_per_m =
+      o.target_noise_rad > 0 ? std::sqrt(3.0f) * o.axial_noise_per_m * frame.intrinsics.fx_px /
+                                   (2.0f * o.target_noise_rad)
+                             : 0.0f;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3f& p = frame.points[at(u, v)];
       if (!Frame::IsValidPoint(p)) continue;
+      const float noise_half = std::sqrt(std::max(noise_px2_per_m * p.z(), 0.0f)) - 0.5f;
       const float q = std::min(
-          std::max(radius_px / p.z() + 0.5f, float(o.min_half_window_px)),
+          std::max(std::max(radius_px / p.z(), noise_half) + 0.5f, float(o.min_half_window_px)),
           float(o.max_half_window_px));
       int half = static_cast<int>(q), u0 = 0, u1 = 0, v0 = 0, v1 = 0;
       for (; half >= o.min_half_window_px; --half) {  // shrink away from edges
@@ -218,6 +223,12 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
   wide.support_radius_m = 0.012f;
   ASSERT_TRUE(EstimateOrganizedNormals(frame, wide, &ours).ok());
   ExpectSameBits(ours, PlainNormals(frame, wide));
+  // The noise-adaptive window (3-4 px at this focal length and depth, where
+  // the metric window is 1-2 px).
+  NormalOptions adaptive;
+  adaptive.target_noise_rad = 0.02f;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, adaptive, &ours).ok());
+  ExpectSameBits(ours, PlainNormals(frame, adaptive));
 }
 
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnARealFrame) {

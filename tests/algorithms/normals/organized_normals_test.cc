@@ -1,5 +1,6 @@
 #include "algorithms/normals/organized_normals.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,44 @@ TEST(OrganizedNormalsTest, SlantedPlaneGivesItsNormalTowardsTheCamera) {
   }
   EXPECT_GT(checked, 10000);
   EXPECT_LT(sum_err / checked, 1.5);
+}
+
+// NormalOptions::target_noise_rad: on a plane at 1.4 m with the Kinect's
+// axial noise there (1.425e-3 z^2 = 2.8 mm), the metric 5 mm window has a
+// half-size of 2 px and a predicted tilt noise of 0.15 rad per axis (0.2
+// measured: the covariance normal also absorbs the noise along the
+// normal); the noise-adaptive window (half-size 4 px for a target of
+// 0.04 rad) predicts 0.045 rad per axis (0.051 measured), so an RMS angle
+// of about sqrt(2) * 0.05 rad over the two axes. Principal point at the
+// image centre: off-axis, noise along the rays adds a tilt bias.
+TEST(OrganizedNormalsTest, NoiseAdaptiveWindowMeetsItsTargetOnAFarNoisyPlane) {
+  const Eigen::Vector3f n(0.0f, 0.0f, -1.0f);
+  Scene scene;
+  scene.planes.push_back({{0, 0, 1.4f}, n, 1, {100, 100, 100}});
+  const Frame frame = RenderScene(scene, 160, 120, 1.425e-3f * 1.4f * 1.4f, 7,
+                                  {525.0f, 525.0f, 79.5f, 59.5f});
+  auto rms_angle_rad = [&](float target_noise_rad) {
+    NormalOptions options;
+    options.target_noise_rad = target_noise_rad;
+    NormalImage normals;
+    EXPECT_TRUE(EstimateOrganizedNormals(frame, options, &normals).ok());
+    double sum = 0;
+    int count = 0;
+    for (int v = 10; v < 110; ++v) {
+      for (int u = 10; u < 150; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * 160 + u;
+        if (!normals.IsValid(i)) continue;
+        const double a = AngleDeg(normals.normals[i], n) * 3.14159265 / 180;
+        sum += a * a, ++count;
+      }
+    }
+    EXPECT_GT(count, 13000);
+    return std::sqrt(sum / count);
+  };
+  const double metric = rms_angle_rad(0.0f), adaptive = rms_angle_rad(0.04f);
+  EXPECT_GT(metric, std::sqrt(2.0) * 0.15);
+  EXPECT_LT(adaptive, 1.25 * std::sqrt(2.0) * 0.05);
+  EXPECT_GT(adaptive, 0.8 * std::sqrt(2.0) * 0.045);
 }
 
 TEST(OrganizedNormalsTest, NoiseFreePlaneIsExact) {
@@ -132,6 +171,23 @@ TEST(OrganizedNormalsTest, RejectsBadOptionsAndInconsistentFrames) {
   EXPECT_EQ(EstimateOrganizedNormals(frame, {}, &normals).code(),
             StatusCode::kInvalidArgument);
   EXPECT_TRUE(NormalOptions{}.IsValid(nullptr));
+  // The noise-adaptive window: target in [0, 1] (0 = off), noise > 0.
+  NormalOptions noise;
+  noise.target_noise_rad = 0.04f;
+  EXPECT_TRUE(noise.IsValid(nullptr));
+  for (const float target : {-0.01f, 1.5f, std::numeric_limits<float>::quiet_NaN()}) {
+    noise.target_noise_rad = target;
+    EXPECT_FALSE(noise.IsValid(&why)) << target;
+    EXPECT_THAT(why, ::testing::HasSubstr("normals.target_noise_rad")) << target;
+  }
+  noise.target_noise_rad = 0.04f;
+  for (const float per_m : {0.0f, -1e-3f, std::numeric_limits<float>::quiet_NaN()}) {
+    noise.axial_noise_per_m = per_m;
+    EXPECT_FALSE(noise.IsValid(&why)) << per_m;
+    EXPECT_THAT(why, ::testing::HasSubstr("normals.axial_noise_per_m")) << per_m;
+  }
+  EXPECT_EQ(EstimateOrganizedNormals(Frame::Allocate("g", 8, 8), noise, &normals).code(),
+            StatusCode::kInvalidArgument);
 }
 
 }  // namespace
