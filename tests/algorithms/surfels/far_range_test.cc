@@ -3,8 +3,12 @@
 // paper/method_notes.md "Far range: the noise-adaptive normal window").
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
+
+#include <Eigen/Geometry>
 
 #include "algorithms/surfels/surfel_segmenter.h"
 #include "datasets/synthetic/objects.h"
