@@ -31,18 +31,31 @@ struct Moments {
 };
 static_assert(sizeof(Moments) == 10 * sizeof(double));
 
+// Beside the moments, an integer integral per pixel of the valid points
+// (high 32 bits) and of the depth-discontinuity mask (low 32 bits): one
+// box sum of it tells whether a window holds an edge pixel and how many
+// valid points it has. Both counts are >= 0 and below 2^32, so the box sum
+// in wrapping 64-bit arithmetic is exact in both halves. The count (equal to
+// the double N lane, an exact small integer) is known right after the
+// window-size search, so the window's 1 / N comes from a table instead of
+// a division on the path of every covariance.
+constexpr std::uint64_t CountAndEdges(bool valid, std::uint8_t edge) {
+  return (std::uint64_t{valid} << 32) | edge;
+}
+constexpr std::uint32_t EdgesOf(std::uint64_t box) { return static_cast<std::uint32_t>(box); }
+constexpr std::uint32_t CountOf(std::uint64_t box) { return static_cast<std::uint32_t>(box >> 32); }
+
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
-// Beside the moments, an integral of the depth-discontinuity mask tells
-// whether a window holds an edge pixel. An invalid point adds zeros.
+// An invalid point adds zeros.
 SG_SIMD_CLONES void BuildIntegralRow(
     int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
     const Moments* __restrict above, Moments* __restrict cur,
-    const std::int32_t* __restrict edge_above, std::int32_t* __restrict edge_cur) {
+    const std::uint64_t* __restrict edge_above, std::uint64_t* __restrict edge_cur) {
   cur[0] = Moments{}, edge_cur[0] = 0;
   Double4 r0 = {}, r1 = {};
   Double2 r2 = {};
-  std::int32_t edge_row = 0;
+  std::uint64_t edge_row = 0;
   for (int u = 0; u < w; ++u) {
     const Eigen::Vector3f& q = p[u];
     // One non-finite x or y would poison every later sum of the integral.
@@ -54,7 +67,7 @@ SG_SIMD_CLONES void BuildIntegralRow(
     cur[u + 1].first = r0 + above[u + 1].first;
     cur[u + 1].second = r1 + above[u + 1].second;
     cur[u + 1].third = r2 + above[u + 1].third;
-    edge_row += e[u];
+    edge_row += CountAndEdges(valid, e[u]);
     edge_cur[u + 1] = edge_row + edge_above[u + 1];
   }
 }
@@ -96,7 +109,7 @@ class IntegralRows {
     const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
     // Per-thread buffers reused across frames: no allocation per call.
     thread_local std::vector<Moments> moments;
-    thread_local std::vector<std::int32_t> edges;
+    thread_local std::vector<std::uint64_t> edges;
     thread_local std::vector<std::uint8_t> masks;
     moments.resize(std::max(moments.size(), cells));
     edges.resize(std::max(edges.size(), cells));
@@ -121,7 +134,7 @@ class IntegralRows {
   }
   // Integral row r (must be in the ring).
   Moments* MomentRow(int r) const { return moments_ + Offset(r); }
-  std::int32_t* EdgeRow(int r) const { return edges_ + Offset(r); }
+  std::uint64_t* EdgeRow(int r) const { return edges_ + Offset(r); }
 
  private:
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
@@ -141,7 +154,7 @@ class IntegralRows {
   float factor_;
   int stride_, ring_;
   Moments* moments_;
-  std::int32_t* edges_;
+  std::uint64_t* edges_;
   std::uint8_t *edge_, *right_, *down_, *up_;
   int built_ = 0;
 };
@@ -157,8 +170,11 @@ struct RowWindows {
   double min_count[kMaxHalfWindowPx + 1];
   const Moments* top[kMaxHalfWindowPx + 1];
   const Moments* bottom[kMaxHalfWindowPx + 1];
-  const std::int32_t* edge_top[kMaxHalfWindowPx + 1];
-  const std::int32_t* edge_bottom[kMaxHalfWindowPx + 1];
+  const std::uint64_t* edge_top[kMaxHalfWindowPx + 1];
+  const std::uint64_t* edge_bottom[kMaxHalfWindowPx + 1];
+  // inv_count[n] = 1.0 / n for n in [1, (2 max_half + 1)^2] (the same
+  // correctly rounded division as per window).
+  const double* inv_count = nullptr;
 };
 
 // Per-row scratch, one array per quantity so the eigenvector step runs
@@ -217,27 +233,31 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
     int half = halves[u];
     if (half == 0) continue;  // invalid point
     int u0, u1;
+    std::uint64_t counts = 0;
     for (;; --half) {
       u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
       if (half < g.min_half) break;
-      const std::int32_t *t = g.edge_top[half], *b = g.edge_bottom[half];
-      if (b[u1 + 1] - b[u0] - t[u1 + 1] + t[u0] == 0) break;
+      const std::uint64_t *t = g.edge_top[half], *b = g.edge_bottom[half];
+      counts = b[u1 + 1] - b[u0] - t[u1 + 1] + t[u0];
+      if (EdgesOf(counts) == 0) break;
     }
     if (half < g.min_half) {
       near_edge->push_back(row + u);
       continue;
     }
+    // The valid points of the window (exactly the box sum of the N lane).
+    const std::uint32_t n = CountOf(counts);
+    if (static_cast<double>(n) < g.min_count[half]) continue;
     // Box sum of the window, ((d - b) - c) + a per channel.
     const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
                   &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
     const Double4 m0 = ((d.first - b.first) - c.first) + a.first;
-    if (m0[0] < g.min_count[half]) continue;
     const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
     const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
     // The covariance (double for the subtraction, the result float), lane
     // by lane: mean = {-, mx, my, mz}; XX, XY, XZ, YY and YZ, ZZ minus the
     // products of the means' lanes (x*x, x*y, x*z, y*y; y*z, z*z).
-    const double inv = 1.0 / m0[0];
+    const double inv = g.inv_count[n];  // = 1.0 / m0[0]
     const Double4 mean = m0 * inv;
     const Double4 c1 = m1 * inv - __builtin_shufflevector(mean, mean, 1, 1, 1, 2) *
                                       __builtin_shufflevector(mean, mean, 1, 2, 3, 2);
@@ -267,6 +287,11 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
     g.min_count[half] = std::max(3.0, options.min_valid_fraction * area);
   }
+  thread_local std::vector<double> inv_count;
+  const int max_count = (2 * g.max_half + 1) * (2 * g.max_half + 1);
+  inv_count.resize(max_count + 1);
+  for (int n = 1; n <= max_count; ++n) inv_count[n] = 1.0 / n;
+  g.inv_count = inv_count.data();
   for (int v = 0; v < h; ++v) {
     integral.BuildUpTo(std::min(h, v + g.max_half + 1));
     for (int half = 0; half <= g.max_half; ++half) {
