@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -62,6 +63,20 @@ class NearEdgeFill {
 // RowDone after each row. Options must be valid.
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
                         NearEdgeFill* fill);
+
+// dist[u] = the chessboard distance from pixel (u, v) of an output row to
+// the nearest depth-discontinuity pixel, capped at max_half + 1 (so a window
+// of half-size h around it holds no such pixel iff h < dist[u]).
+// mask_rows[k] is the edge mask (0 / 1 per pixel) of pixel row
+// v - max_half + k for k = 0 .. 2 max_half, nullptr for rows outside the
+// image; `column` is scratch of w + 2 max_half bytes (normal_edge_distance.cc).
+void EdgeDistances(int w, int max_half, const std::uint8_t* const* mask_rows,
+                   std::uint8_t* column, std::uint8_t* dist);
+
+// half[u] (> 0: the depth-dependent half-size of a valid point, 0: invalid)
+// becomes the largest half-size <= it whose window holds no discontinuity
+// pixel, min(half[u], dist[u] - 1), or -1 when that is below min_half.
+void LimitHalvesByEdges(int w, int min_half, const std::uint8_t* dist, std::int32_t* half);
 
 // The normals of one row of `w` pixels from its window covariances: `cov`
 // holds 6 arrays of `w` floats (a = xx, b = xy, c = xz, d = yy, e = yz,

@@ -31,31 +31,21 @@ struct Moments {
 };
 static_assert(sizeof(Moments) == 10 * sizeof(double));
 
-// Beside the moments, an integer integral per pixel of the valid points
-// (high 32 bits) and of the depth-discontinuity mask (low 32 bits): one
-// box sum of it tells whether a window holds an edge pixel and how many
-// valid points it has. Both counts are >= 0 and below 2^32, so the box sum
-// in wrapping 64-bit arithmetic is exact in both halves. The count (equal to
-// the double N lane, an exact small integer) is known right after the
-// window-size search, so the window's 1 / N comes from a table instead of
-// a division on the path of every covariance.
-constexpr std::uint64_t CountAndEdges(bool valid, std::uint8_t edge) {
-  return (std::uint64_t{valid} << 32) | edge;
-}
-constexpr std::uint32_t EdgesOf(std::uint64_t box) { return static_cast<std::uint32_t>(box); }
-constexpr std::uint32_t CountOf(std::uint64_t box) { return static_cast<std::uint32_t>(box >> 32); }
-
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
-// An invalid point adds zeros.
+// An invalid point adds zeros. Beside the moments, an integer integral of
+// the valid points: a window's count (the box sum of the N lane, an exact
+// small integer) is then known from four integer loads before the double
+// box sums, so its 1 / N comes from a table instead of a division on the
+// path of every covariance, and sparse windows skip the double loads.
 SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const Eigen::Vector3f* __restrict p, const std::uint8_t* __restrict e,
-    const Moments* __restrict above, Moments* __restrict cur,
-    const std::uint64_t* __restrict edge_above, std::uint64_t* __restrict edge_cur) {
-  cur[0] = Moments{}, edge_cur[0] = 0;
+    int w, const Eigen::Vector3f* __restrict p, const Moments* __restrict above,
+    Moments* __restrict cur, const std::uint32_t* __restrict count_above,
+    std::uint32_t* __restrict count_cur) {
+  cur[0] = Moments{}, count_cur[0] = 0;
   Double4 r0 = {}, r1 = {};
   Double2 r2 = {};
-  std::uint64_t edge_row = 0;
+  std::uint32_t count_row = 0;
   for (int u = 0; u < w; ++u) {
     const Eigen::Vector3f& q = p[u];
     // One non-finite x or y would poison every later sum of the integral.
@@ -67,8 +57,8 @@ SG_SIMD_CLONES void BuildIntegralRow(
     cur[u + 1].first = r0 + above[u + 1].first;
     cur[u + 1].second = r1 + above[u + 1].second;
     cur[u + 1].third = r2 + above[u + 1].third;
-    edge_row += CountAndEdges(valid, e[u]);
-    edge_cur[u + 1] = edge_row + edge_above[u + 1];
+    count_row += valid;
+    count_cur[u + 1] = count_row + count_above[u + 1];
   }
 }
 
@@ -100,62 +90,72 @@ SG_SIMD_CLONES void RowJumps(
 // full 25 MB integral image of ten double channels. The edge mask of a
 // pixel row is formed right before its integral row (its jumps need that
 // row and the next), so the points are read once per frame while they are
-// in cache and no frame-sized mask is written.
+// in cache; the masks of the last 2 * max_half + 1 pixel rows are kept in a
+// ring of their own (no frame-sized mask), which covers the rows
+// v - max_half .. v + max_half that output row v's edge distances need.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, float depth_change_factor, int max_half)
       : frame_(frame), factor_(depth_change_factor), stride_(frame.width + 1),
-        ring_(2 * max_half + 2) {
+        ring_(2 * max_half + 2), mask_ring_(2 * max_half + 1) {
     const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
     // Per-thread buffers reused across frames: no allocation per call.
     thread_local std::vector<Moments> moments;
-    thread_local std::vector<std::uint64_t> edges;
+    thread_local std::vector<std::uint32_t> counts;
     thread_local std::vector<std::uint8_t> masks;
     moments.resize(std::max(moments.size(), cells));
-    edges.resize(std::max(edges.size(), cells));
-    // 4 rows: the edge mask of one pixel row and its right, down and up jumps.
-    masks.assign(4 * static_cast<std::size_t>(frame.width), 0);
-    moments_ = moments.data(), edges_ = edges.data();
-    edge_ = masks.data(), right_ = edge_ + frame.width;
-    down_ = right_ + frame.width, up_ = down_ + frame.width;  // up: the row above's down
+    counts.resize(std::max(counts.size(), cells));
+    // The mask ring, then 3 rows: the right, down and up jumps of a row.
+    const std::size_t w = frame.width;
+    masks.assign((mask_ring_ + 3) * w, 0);
+    moments_ = moments.data(), counts_ = counts.data(), masks_ = masks.data();
+    right_ = masks_ + mask_ring_ * w, down_ = right_ + w;
+    up_ = down_ + w;  // up: the row above's down jumps
     std::fill(moments_, moments_ + stride_, Moments{});  // integral row 0
-    std::fill(edges_, edges_ + stride_, 0);
+    std::fill(counts_, counts_ + stride_, 0);
   }
 
-  // Builds integral rows up to `row` (inclusive, <= height).
+  // Builds integral rows up to `row` (inclusive, <= height), and the edge
+  // masks of pixel rows up to row - 1.
   void BuildUpTo(int row) {
     for (; built_ < row; ++built_) {
       const int r = built_ + 1;
       const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
       EdgeMaskRow(r - 1);
-      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, edge_, MomentRow(r - 1),
-                       MomentRow(r), EdgeRow(r - 1), EdgeRow(r));
+      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, MomentRow(r - 1),
+                       MomentRow(r), CountRow(r - 1), CountRow(r));
     }
   }
   // Integral row r (must be in the ring).
   Moments* MomentRow(int r) const { return moments_ + Offset(r); }
-  std::uint64_t* EdgeRow(int r) const { return edges_ + Offset(r); }
+  std::uint32_t* CountRow(int r) const { return counts_ + Offset(r); }
+  // The edge mask of pixel row v (one of the last 2 * max_half + 1 built).
+  const std::uint8_t* MaskRow(int v) const { return Mask(v); }
 
  private:
+  std::uint8_t* Mask(int v) const {
+    return masks_ + static_cast<std::size_t>(v % mask_ring_) * frame_.width;
+  }
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
-  // edge_ = the mask of pixel row v: 1 at both pixels of every 4-neighbour
-  // pair across a depth discontinuity (any of the pixel's four pairs jumps).
+  // The mask of pixel row v: 1 at both pixels of every 4-neighbour pair
+  // across a depth discontinuity (any of the pixel's four pairs jumps).
   // Rows must come in order (up_ holds row v - 1's down jumps).
   void EdgeMaskRow(int v) {
     const int w = frame_.width, h = frame_.height;
     const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
     RowJumps(w, xyz, v + 1 < h ? xyz + 3 * w : nullptr, factor_, right_, down_);
-    edge_[0] = right_[0] | down_[0] | up_[0];
-    for (int u = 1; u < w; ++u) edge_[u] = right_[u] | right_[u - 1] | down_[u] | up_[u];
+    std::uint8_t* edge = Mask(v);
+    edge[0] = right_[0] | down_[0] | up_[0];
+    for (int u = 1; u < w; ++u) edge[u] = right_[u] | right_[u - 1] | down_[u] | up_[u];
     std::swap(down_, up_);
   }
 
   const Frame& frame_;
   float factor_;
-  int stride_, ring_;
+  int stride_, ring_, mask_ring_;
   Moments* moments_;
-  std::uint64_t* edges_;
-  std::uint8_t *edge_, *right_, *down_, *up_;
+  std::uint32_t* counts_;
+  std::uint8_t *masks_, *right_, *down_, *up_;
   int built_ = 0;
 };
 
@@ -170,8 +170,8 @@ struct RowWindows {
   double min_count[kMaxHalfWindowPx + 1];
   const Moments* top[kMaxHalfWindowPx + 1];
   const Moments* bottom[kMaxHalfWindowPx + 1];
-  const std::uint64_t* edge_top[kMaxHalfWindowPx + 1];
-  const std::uint64_t* edge_bottom[kMaxHalfWindowPx + 1];
+  const std::uint32_t* count_top[kMaxHalfWindowPx + 1];
+  const std::uint32_t* count_bottom[kMaxHalfWindowPx + 1];
   // inv_count[n] = 1.0 / n for n in [1, (2 max_half + 1)^2] (the same
   // correctly rounded division as per window).
   const double* inv_count = nullptr;
@@ -185,12 +185,15 @@ struct RowScratch {
   std::vector<float> cov;          // 6 arrays of `width`: a, b, c, d, e, f
   std::vector<float> has_window;   // 0/1 as float: mixing bytes and floats stops GCC
   std::vector<float> normal;       // 3 arrays of `width`: x, y, z (NaN: no normal)
-  std::vector<std::int32_t> half;  // depth-dependent half-size, 0: invalid point
-  void Resize(int w) {
+  // The window half-size: > 0 clean, 0 invalid point, -1 no clean window.
+  std::vector<std::int32_t> half;
+  std::vector<std::uint8_t> edge_distance;  // EdgeDistances (w + w + 2 max_half)
+  void Resize(int w, int max_half) {
     cov.resize(6 * static_cast<std::size_t>(w));
     has_window.resize(w);
     normal.resize(3 * static_cast<std::size_t>(w));
     half.resize(w);
+    edge_distance.resize(2 * static_cast<std::size_t>(w) + 2 * max_half);
   }
 };
 
@@ -212,15 +215,14 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
   }
 }
 
-// Pass 1 of an output row (scalar: each pixel has its own window): the
-// half-size of pass 0, shrunk until the window holds no discontinuity
-// pixel, hence neither side of any jump (the chessboard distance to the
-// nearest edge pixel minus one); then the moments of a clean window with
-// enough valid points and their covariance, into the SoA covariance
-// arrays (only for pixels with a window; pass 2 masks the stale values of
-// the others with has_window). Pixels with no clean window at
-// the smallest half-size are appended to `near_edge` (raster order; their
-// normal is NaN until NearEdgeFill copies one from a neighbour).
+// Pass 1 of an output row (scalar: each pixel has its own window): for a
+// pixel with a clean window (the half-size of pass 0 limited by the edge
+// distances, LimitHalvesByEdges) and enough valid points, the moments of
+// the window and their covariance, into the SoA covariance arrays (only
+// for pixels with a window; pass 2 masks the stale values of the others
+// with has_window). Pixels with no clean window at the smallest half-size
+// are appended to `near_edge` (raster order; their normal is NaN until
+// NearEdgeFill copies one from a neighbour).
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
                                std::vector<std::size_t>* near_edge) {
   const int w = g.width;
@@ -230,23 +232,16 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
   const std::int32_t* __restrict halves = s->half.data();
   for (int u = 0; u < w; ++u) {
     has[u] = 0.0f;
-    int half = halves[u];
+    const int half = halves[u];
     if (half == 0) continue;  // invalid point
-    int u0, u1;
-    std::uint64_t counts = 0;
-    for (;; --half) {
-      u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-      if (half < g.min_half) break;
-      const std::uint64_t *t = g.edge_top[half], *b = g.edge_bottom[half];
-      counts = b[u1 + 1] - b[u0] - t[u1 + 1] + t[u0];
-      if (EdgesOf(counts) == 0) break;
-    }
-    if (half < g.min_half) {
+    if (half < 0) {
       near_edge->push_back(row + u);
       continue;
     }
+    const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
     // The valid points of the window (exactly the box sum of the N lane).
-    const std::uint32_t n = CountOf(counts);
+    const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
+    const std::uint32_t n = cb[u1 + 1] - cb[u0] - ct[u1 + 1] + ct[u0];
     if (static_cast<double>(n) < g.min_count[half]) continue;
     // Box sum of the window, ((d - b) - c) + a per channel.
     const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
@@ -277,7 +272,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
                         NearEdgeFill* fill) {
   const int w = frame.width, h = frame.height;
   thread_local RowScratch scratch;
-  scratch.Resize(w);
+  scratch.Resize(w, options.max_half_window_px);
   IntegralRows integral(frame, options.max_depth_change_factor, options.max_half_window_px);
   RowWindows g;
   g.width = w;
@@ -297,12 +292,21 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     for (int half = 0; half <= g.max_half; ++half) {
       const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
       g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
-      g.edge_top[half] = integral.EdgeRow(v0), g.edge_bottom[half] = integral.EdgeRow(v1 + 1);
+      g.count_top[half] = integral.CountRow(v0);
+      g.count_bottom[half] = integral.CountRow(v1 + 1);
+    }
+    const std::uint8_t* mask_rows[2 * kMaxHalfWindowPx + 1];
+    for (int k = 0; k <= 2 * g.max_half; ++k) {
+      const int r = v - g.max_half + k;
+      mask_rows[k] = r >= 0 && r < h ? integral.MaskRow(r) : nullptr;
     }
     const std::size_t row = static_cast<std::size_t>(v) * w;
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     const float* xyz = frame.points[row].data();
     RowHalfSizes(w, xyz, g.radius_px_at_1m, g.min_half, g.max_half, scratch.half.data());
+    std::uint8_t* dist = scratch.edge_distance.data();
+    EdgeDistances(w, g.max_half, mask_rows, dist + w, dist);
+    LimitHalvesByEdges(w, g.min_half, dist, scratch.half.data());
     WindowSums(g, row, &scratch, fill->Waiting());
     RowNormalsFromCovariance(w, scratch.cov.data(), scratch.has_window.data(), xyz,
                              scratch.normal.data(), out->normals[row].data(),

@@ -1,5 +1,6 @@
 sg_add_test(normals_tests
   SOURCES
+    normal_edge_distance_test.cc
     normal_windows_test.cc
     organized_normals_test.cc
     pcl_agreement_test.cc
