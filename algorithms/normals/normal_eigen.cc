@@ -23,16 +23,14 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // it sees each one as a distinct restrict pointer. The AoS output is written
 // by the caller: interleaved stores stop the vectorisation.)
 SG_SIMD_CLONES void RowNormals(
-    int w, const float* __restrict cov_a, const float* __restrict cov_b,
-    const float* __restrict cov_c, const float* __restrict cov_d,
-    const float* __restrict cov_e, const float* __restrict cov_f,
+    int w, const float* __restrict cov_abcd, const float* __restrict cov_ef,
     const float* __restrict has, const float* __restrict xyz, float* __restrict out_x,
     float* __restrict out_y, float* __restrict out_z, float* __restrict out_curvature) {
   // Sums of three terms are associated as Eigen's unrolled reductions
   // (x + (y + z)), the form this code had before it was vectorised.
   for (int u = 0; u < w; ++u) {
-    const float a = cov_a[u], b = cov_b[u], c = cov_c[u], d = cov_d[u], e = cov_e[u],
-                f = cov_f[u];
+    const float a = cov_abcd[4 * u], b = cov_abcd[4 * u + 1], c = cov_abcd[4 * u + 2],
+                d = cov_abcd[4 * u + 3], e = cov_ef[2 * u], f = cov_ef[2 * u + 1];
     // Adjugate (symmetric): columns (A00 A01 A02), (A01 A11 A12), (A02 A12 A22).
     const float a00 = d * f - e * e, a01 = c * e - b * f, a02 = b * e - c * d;
     const float a11 = a * f - c * c, a12 = b * c - a * e, a22 = a * d - b * b;
@@ -84,7 +82,7 @@ SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float*
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,
                               const float* xyz, float* scratch, float* out_xyz,
                               float* out_curvature) {
-  RowNormals(w, cov, cov + w, cov + 2 * w, cov + 3 * w, cov + 4 * w, cov + 5 * w, has_window,
+  RowNormals(w, cov, cov + 4 * w, has_window,
              xyz, scratch, scratch + w, scratch + 2 * w, out_curvature);
   InterleaveRow(w, scratch, scratch + w, scratch + 2 * w, out_xyz);
 }

@@ -79,8 +79,8 @@ void EdgeDistances(int w, int max_half, const std::uint8_t* const* mask_rows,
 void LimitHalvesByEdges(int w, int min_half, const std::uint8_t* dist, std::int32_t* half);
 
 // The normals of one row of `w` pixels from its window covariances: `cov`
-// holds 6 arrays of `w` floats (a = xx, b = xy, c = xz, d = yy, e = yz,
-// f = zz), `has_window` 1.0 where the covariance is set (0: no normal, the
+// holds 4 w floats, a b c d of each pixel in turn (a = xx, b = xy, c = xz,
+// d = yy), then 2 w floats, e f of each pixel (e = yz, f = zz); `has_window` 1.0 where the covariance is set (0: no normal, the
 // values are stale), `xyz` the row's points (to orient the normals towards
 // the camera). `scratch` holds 3 * w floats. Writes `w` AoS normals (x y z,
 // unit, towards the camera; NaN where there is none) and curvatures.

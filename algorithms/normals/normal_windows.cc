@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct Moments {
   Double2 third;   // YZ, ZZ
 };
 static_assert(sizeof(Moments) == 10 * sizeof(double));
+typedef float Float4 __attribute__((vector_size(16)));
+typedef float Float2 __attribute__((vector_size(8)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
@@ -182,7 +185,9 @@ struct RowWindows {
 // window covariance (a b c / b d e / c e f) and whether the pixel has a
 // clean, dense window.
 struct RowScratch {
-  std::vector<float> cov;          // 6 arrays of `width`: a, b, c, d, e, f
+  // 4 w floats (a b c d per pixel), then 2 w (e f per pixel): one vector
+  // conversion and one store each per window (RowNormalsFromCovariance).
+  std::vector<float> cov;
   std::vector<float> has_window;   // 0/1 as float: mixing bytes and floats stops GCC
   std::vector<float> normal;       // 3 arrays of `width`: x, y, z (NaN: no normal)
   // The window half-size: > 0 clean, 0 invalid point, -1 no clean window.
@@ -226,8 +231,8 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
                                std::vector<std::size_t>* near_edge) {
   const int w = g.width;
-  const std::ptrdiff_t stride = w;
-  float* __restrict cov = s->cov.data();
+  float* __restrict cov_abcd = s->cov.data();
+  float* __restrict cov_ef = cov_abcd + 4 * static_cast<std::size_t>(w);
   float* __restrict has = s->has_window.data();
   const std::int32_t* __restrict halves = s->half.data();
   for (int u = 0; u < w; ++u) {
@@ -258,10 +263,11 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
                                       __builtin_shufflevector(mean, mean, 1, 2, 3, 2);
     const Double2 c2 = m2 * inv - __builtin_shufflevector(mean, mean, 2, 3) *
                                       __builtin_shufflevector(mean, mean, 3, 3);
-    float* __restrict out = cov + u;
-    out[0] = static_cast<float>(c1[0]), out[stride] = static_cast<float>(c1[1]);
-    out[2 * stride] = static_cast<float>(c1[2]), out[3 * stride] = static_cast<float>(c1[3]);
-    out[4 * stride] = static_cast<float>(c2[0]), out[5 * stride] = static_cast<float>(c2[1]);
+    // Each lane rounded to float as a scalar conversion would.
+    const Float4 abcd = __builtin_convertvector(c1, Float4);
+    const Float2 ef = __builtin_convertvector(c2, Float2);
+    std::memcpy(cov_abcd + 4 * u, &abcd, sizeof(abcd));
+    std::memcpy(cov_ef + 2 * u, &ef, sizeof(ef));
     has[u] = 1.0f;
   }
 }
