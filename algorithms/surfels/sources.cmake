@@ -16,6 +16,7 @@ list(APPEND SG_ALGORITHMS_SOURCES
   surfels/surfel_options.cc
   surfels/surfel_refiner.cc
   surfels/surfel_segmenter.cc
-  surfels/two_pass_labeling.cc)
+  surfels/two_pass_labeling.cc
+  surfels/two_pass_rows.cc)
 # The surface fits of the Ceres refiner (surface_model.cc only).
 list(APPEND SG_ALGORITHMS_PRIVATE_DEPS Ceres::ceres)

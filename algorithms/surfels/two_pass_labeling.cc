@@ -10,44 +10,14 @@
 #include <vector>
 
 #include "algorithms/core/simd_clones.h"
+#include "algorithms/surfels/two_pass_rows.h"
 
 namespace sg {
 namespace {
 
-// Union-find over provisional labels; the root of a set is its smallest
-// label, so the result does not depend on the order of the unions. Sized
-// for the worst case (one label per pixel) up front, so a new label is a
-// store and a counter increment, without a branch (see LabelRow).
-class EquivalenceTable {
- public:
-  explicit EquivalenceTable(std::size_t max_labels) {
-    // Per-thread and reused across frames (no allocation per call).
-    thread_local std::vector<std::uint32_t> buffer;
-    if (buffer.size() < max_labels + 2) buffer.resize(max_labels + 2);
-    parent_ = buffer.data();
-    parent_[0] = 0;  // label 0 = background
-  }
-  std::uint32_t* parent() { return parent_; }
-  std::uint32_t& size() { return size_; }  // labels 0..size-1 exist
-  std::uint32_t Find(std::uint32_t x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];  // path halving
-      x = parent_[x];
-    }
-    return x;
-  }
-  // Joins the sets of a and b; returns the root of the joined set.
-  std::uint32_t Union(std::uint32_t a, std::uint32_t b) {
-    a = Find(a), b = Find(b);
-    if (a < b) return parent_[b] = a;
-    parent_[a] = b;
-    return b;
-  }
-
- private:
-  std::uint32_t* parent_;
-  std::uint32_t size_ = 1;
-};
+using two_pass_detail::EquivalenceTable;
+using two_pass_detail::LabelRow;
+using two_pass_detail::LabelRowScratchBytes;
 
 // Comparator bits of one pixel row v > 0 (or v = 0 with prev = nullptr):
 // out_left[u], out_diag[u], out_top[u] = 1 when Eq. 1 joins pixel (u, v)
@@ -149,77 +119,6 @@ SG_SIMD_CLONES void RowCodes(int w, const std::uint8_t* __restrict valid,
   }
 }
 
-// First pass over one row: provisional labels and their equivalences,
-// run by run. A run is a maximal sequence of valid pixels joined by left
-// links; all its pixels are in one set, so they share one label: the first
-// label of the row above that a pixel of the run links to (top or left-top),
-// or a new label when the run links to none. Every other linked label above
-// is united with it, skipping a label equal to the last one seen (the row
-// above is labelled run by run too, so consecutive links mostly repeat a
-// label). The sets are those of the pixel-by-pixel Shapiro & Stockman pass;
-// only the provisional labels inside a set differ, and the second pass
-// numbers sets, not labels. New labels are still created in raster order
-// of the runs, and the first run of a set links to nothing above (an
-// earlier pixel of the set would be above it), so a set's smallest label
-// is that of its first pixel (see TwoPassLabeling). `above` is the label
-// row above (read only where the codes link to it).
-// lab[start, end) = l, in blocks of 8 labels (one or two vector stores,
-// without the length-dependent branches of std::fill: runs on the real
-// frames are mostly a few pixels long). The last block may spill past `end`
-// onto pixels the first pass writes later (the rest of this row, the next
-// row), never past lab[limit - 1]; near the limit an exact fill.
-inline void FillRun(std::uint32_t* lab, int start, int end, int limit, std::uint32_t l) {
-  constexpr int kBlock = 8;
-  if (end + kBlock - 1 < limit) {
-    for (int u = start; u < end; u += kBlock) {
-      for (int k = 0; k < kBlock; ++k) lab[u + k] = l;
-    }
-  } else {
-    std::fill(lab + start, lab + end, l);
-  }
-}
-
-// `limit`: labels lab[0 .. limit - 1] may be written (>= w).
-void LabelRow(int w, const std::uint8_t* code, const std::uint32_t* above,
-              EquivalenceTable* table, std::uint32_t* lab, int limit) {
-  std::uint32_t* parent = table->parent();
-  std::uint32_t next = table->size();
-  int u = 0;
-  while (u < w) {
-    if (code[u] == 0) {  // invalid pixel
-      lab[u++] = 0;
-      continue;
-    }
-    const int start = u;
-    std::uint32_t l = 0, last = 0;
-    auto link = [&](std::uint32_t q) {
-      if (q == last) return;
-      last = q;
-      l = l == 0 ? q : table->Union(l, q);
-    };
-    // code[start] has no left link (its left neighbour ends a run). The
-    // linked labels are loaded unconditionally and masked (0 = no link; the
-    // left-top index is clamped at u = 0, where the code has no such link),
-    // so the only branch inside a run is the rarely taken "new label above".
-    do {
-      const unsigned c = code[u];
-      const std::uint32_t d = above[u > 0 ? u - 1 : 0] & (0u - ((c >> 1) & 1u));
-      const std::uint32_t t = above[u] & (0u - ((c >> 2) & 1u));
-      if (((d != 0) & (d != last)) | ((t != 0) & (t != last))) {
-        if (d != 0) link(d);
-        if (t != 0) link(t);
-      }
-      ++u;
-    } while (u < w && (code[u] & 1u));
-    if (l == 0) {
-      parent[next] = next;
-      l = next++;
-    }
-    FillRun(lab, start, u, limit, l);
-  }
-  table->size() = next;
-}
-
 // Second-pass lookup: every provisional label to its final label.
 SG_SIMD_CLONES void Relabel(std::size_t n, const std::uint32_t* __restrict final_label,
                             std::uint32_t* __restrict lab) {
@@ -266,10 +165,10 @@ class TwoPassLabeler {
     thread_local std::vector<float> xyz_buffer;
     thread_local std::vector<std::uint8_t> bits_buffer;
     xyz_buffer.resize(6 * static_cast<std::size_t>(w_));
-    bits_buffer.resize(5 * static_cast<std::size_t>(w_));
+    bits_buffer.resize(5 * static_cast<std::size_t>(w_) + LabelRowScratchBytes(w_));
     cur_xyz_ = xyz_buffer.data(), prev_xyz_ = cur_xyz_ + 3 * w_;
     left_ = bits_buffer.data(), diag_ = left_ + w_, top_ = diag_ + w_;
-    code_ = top_ + w_, no_row_ = code_ + w_;
+    code_ = top_ + w_, no_row_ = code_ + w_, work_ = no_row_ + w_;
     std::fill(no_row_, no_row_ + w_, 0);  // validity of the row above row 0
     labels->resize(frame.size());         // every pixel is written by LabelRow
     lab_ = labels->data();
@@ -292,7 +191,7 @@ class TwoPassLabeler {
     RowCodes(w, valid + row, v > 0 ? valid + above : no_row_, left_, diag_, top_, code_);
     // The rows below are written later, so a run's fill may spill into them.
     const int limit = v + 1 < frame_.height ? 2 * w : w;
-    LabelRow(w, code_, lab_ + above, &table_, lab_ + row, limit);
+    LabelRow(w, code_, lab_ + above, &table_, lab_ + row, limit, work_);
     std::swap(cur_xyz_, prev_xyz_);
   }
 
@@ -323,7 +222,7 @@ class TwoPassLabeler {
   const int w_;
   EquivalenceTable table_;
   float *cur_xyz_, *prev_xyz_;
-  std::uint8_t *left_, *diag_, *top_, *code_, *no_row_;
+  std::uint8_t *left_, *diag_, *top_, *code_, *no_row_, *work_;
   std::uint32_t* lab_;
 };
 

@@ -12,4 +12,5 @@ sg_add_test(surfels_tests
     surfel_segmenter_real_test.cc
     surfel_segmenter_test.cc
     two_pass_labeling_test.cc
+    two_pass_rows_test.cc
   LIBS sg::algorithms sg::datasets opencv_core opencv_imgproc)
