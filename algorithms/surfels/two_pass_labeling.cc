@@ -205,7 +205,10 @@ class TwoPassLabeler {
   std::uint32_t Finish() {
     const std::uint32_t num_provisional = table_.size();
     thread_local std::vector<std::uint32_t> final_label;
-    final_label.assign(num_provisional, 0);
+    // Every entry 1 .. num_provisional - 1 is written below before it is
+    // read (a label's root is not larger than it), so no clearing pass.
+    if (final_label.size() < num_provisional) final_label.resize(num_provisional);
+    final_label[0] = 0;
     std::uint32_t next = 0;
     for (std::uint32_t x = 1; x < num_provisional; ++x) {
       const std::uint32_t root = table_.Find(x);
