@@ -82,8 +82,8 @@ SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float*
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,
                               const float* xyz, float* scratch, float* out_xyz,
                               float* out_curvature) {
-  RowNormals(w, cov, cov + 4 * w, has_window,
-             xyz, scratch, scratch + w, scratch + 2 * w, out_curvature);
+  RowNormals(w, cov, cov + 4 * w, has_window, xyz, scratch, scratch + w, scratch + 2 * w,
+             out_curvature);
   InterleaveRow(w, scratch, scratch + w, scratch + 2 * w, out_xyz);
 }
 

@@ -80,8 +80,9 @@ void LimitHalvesByEdges(int w, int min_half, const std::uint8_t* dist, std::int3
 
 // The normals of one row of `w` pixels from its window covariances: `cov`
 // holds 4 w floats, a b c d of each pixel in turn (a = xx, b = xy, c = xz,
-// d = yy), then 2 w floats, e f of each pixel (e = yz, f = zz); `has_window` 1.0 where the covariance is set (0: no normal, the
-// values are stale), `xyz` the row's points (to orient the normals towards
+// d = yy), then 2 w floats, e f of each pixel (e = yz, f = zz);
+// `has_window` 1.0 where the covariance is set (0: no normal, the values
+// are stale), `xyz` the row's points (to orient the normals towards
 // the camera). `scratch` holds 3 * w floats. Writes `w` AoS normals (x y z,
 // unit, towards the camera; NaN where there is none) and curvatures.
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,

@@ -223,9 +223,9 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 // Pass 1 of an output row (scalar: each pixel has its own window): for a
 // pixel with a clean window (the half-size of pass 0 limited by the edge
 // distances, LimitHalvesByEdges) and enough valid points, the moments of
-// the window and their covariance, into the SoA covariance arrays (only
-// for pixels with a window; pass 2 masks the stale values of the others
-// with has_window). Pixels with no clean window at the smallest half-size
+// the window and their covariance, into the row's covariance scratch
+// (only for pixels with a window; pass 2 masks the stale values of the
+// others with has_window). Pixels with no clean window at the smallest half-size
 // are appended to `near_edge` (raster order; their normal is NaN until
 // NearEdgeFill copies one from a neighbour).
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
