@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -63,10 +64,25 @@ class NearEdgeFill {
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
                         NearEdgeFill* fill);
 
+// dist[u] = the chessboard distance from pixel (u, v) of an output row to
+// the nearest depth-discontinuity pixel, capped at max_half + 1 (so a window
+// of half-size h around it holds no such pixel iff h < dist[u]).
+// mask_rows[k] is the edge mask (0 / 1 per pixel) of pixel row
+// v - max_half + k for k = 0 .. 2 max_half, nullptr for rows outside the
+// image; `column` is scratch of w + 2 max_half bytes (normal_edge_distance.cc).
+void EdgeDistances(int w, int max_half, const std::uint8_t* const* mask_rows,
+                   std::uint8_t* column, std::uint8_t* dist);
+
+// half[u] (> 0: the depth-dependent half-size of a valid point, 0: invalid)
+// becomes the largest half-size <= it whose window holds no discontinuity
+// pixel, min(half[u], dist[u] - 1), or -1 when that is below min_half.
+void LimitHalvesByEdges(int w, int min_half, const std::uint8_t* dist, std::int32_t* half);
+
 // The normals of one row of `w` pixels from its window covariances: `cov`
-// holds 6 arrays of `w` floats (a = xx, b = xy, c = xz, d = yy, e = yz,
-// f = zz), `has_window` 1.0 where the covariance is set (0: no normal, the
-// values are stale), `xyz` the row's points (to orient the normals towards
+// holds 4 w floats, a b c d of each pixel in turn (a = xx, b = xy, c = xz,
+// d = yy), then 2 w floats, e f of each pixel (e = yz, f = zz);
+// `has_window` 1.0 where the covariance is set (0: no normal, the values
+// are stale), `xyz` the row's points (to orient the normals towards
 // the camera). `scratch` holds 3 * w floats. Writes `w` AoS normals (x y z,
 // unit, towards the camera; NaN where there is none) and curvatures.
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,
