@@ -246,6 +246,43 @@ void AddGroupingFields(std::vector<OptionField>* t) {
   t->push_back(Num("grouping.support.background_margin_m",
                    SG_METHOD_OPT(grouping.support.background_margin_m), 0.0f,
                    10.0f));
+  t->push_back(Bool("grouping.container.enabled",
+                    SG_METHOD_OPT(grouping.container.enabled)));
+  t->push_back(Num("grouping.container.window_radius_px",
+                   SG_METHOD_OPT(grouping.container.window_radius_px), 1, 10));
+  t->push_back(Num("grouping.container.min_wall_angle_rad",
+                   SG_METHOD_OPT(grouping.container.min_wall_angle_rad), 0.0f,
+                   1.5707964f));
+  t->push_back(Num("grouping.container.occlusion_margin_m",
+                   SG_METHOD_OPT(grouping.container.occlusion_margin_m), 0.0f,
+                   1.0f));
+  t->push_back(Num("grouping.container.min_rim_pixels",
+                   SG_METHOD_OPT(grouping.container.min_rim_pixels), 3,
+                   100000));
+  t->push_back(Num("grouping.container.min_radius_m",
+                   SG_METHOD_OPT(grouping.container.min_radius_m), 1e-4f,
+                   10.0f));
+  t->push_back(Num("grouping.container.max_radius_m",
+                   SG_METHOD_OPT(grouping.container.max_radius_m), 1e-4f,
+                   10.0f));
+  t->push_back(Num("grouping.container.max_rim_rms_m",
+                   SG_METHOD_OPT(grouping.container.max_rim_rms_m), 0.0f,
+                   1.0f));
+  t->push_back(Num("grouping.container.min_arc_angle_rad",
+                   SG_METHOD_OPT(grouping.container.min_arc_angle_rad), 0.0f,
+                   6.2831855f));
+  t->push_back(Num("grouping.container.max_rim_height_sd_m",
+                   SG_METHOD_OPT(grouping.container.max_rim_height_sd_m), 0.0f,
+                   1.0f));
+  t->push_back(Num("grouping.container.radius_margin_m",
+                   SG_METHOD_OPT(grouping.container.radius_margin_m), 0.0f,
+                   1.0f));
+  t->push_back(Num("grouping.container.height_margin_m",
+                   SG_METHOD_OPT(grouping.container.height_margin_m), 0.0f,
+                   1.0f));
+  t->push_back(Num("grouping.container.min_inside_fraction",
+                   SG_METHOD_OPT(grouping.container.min_inside_fraction), 0.0f,
+                   1.0f));
   t->push_back(Bool("grouping.use_coplanarity",
                     SG_METHOD_OPT(grouping.use_coplanarity)));
   t->push_back(Num("grouping.max_points_per_surfel",

@@ -13,7 +13,8 @@ namespace sg {
 
 bool GroupingOptions::IsValid(std::string* why) const {
   return adjacency.IsValid(why) && convexity.IsValid(why) &&
-         coplanarity.IsValid(why) && support.IsValid(why);
+         coplanarity.IsValid(why) && support.IsValid(why) &&
+         container.IsValid(why);
 }
 
 namespace {
@@ -47,6 +48,7 @@ struct GroupingState {
   AdjacencyGraph graph;
   std::vector<bool> small, has_convex;
   int convex = 0, flat = 0, concave = 0, coplanar = 0, attached = 0;
+  int container = 0;
 };
 
 // Whether some pixel has a valid point (CountValid() > 0, stopping at the
@@ -224,6 +226,69 @@ void BuildHypotheses(const GroupingState& st, UnionFind* uf,
   }
 }
 
+// The container pass (container_rim.h) on the hypotheses found so far:
+// `support` indexes result->objects. The support plane is the plane of the
+// support hypothesis' largest surfel. Returns the number of joined pairs.
+int ContainerPass(const Frame& frame, const GroupingOptions& options,
+                  const SegmentationResult& r, int support, GroupingState* st,
+                  UnionFind* uf) {
+  const std::size_t n = st->geometry.size();
+  std::vector<char> eligible(n, 0);
+  std::vector<int> group_of(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    group_of[k] = uf->Find(static_cast<int>(k));
+    eligible[k] = !st->small[k];
+  }
+  int biggest = -1;
+  for (const ObjectHypothesis& h : r.objects) {
+    if (!h.is_support) continue;
+    for (Label id : h.surfels) {
+      const int k = st->index_of[id];
+      eligible[k] = 0;
+      const SurfelGeometry& g = st->geometry[k];
+      if (&h == &r.objects[support] && g.has_plane &&
+          (biggest < 0 ||
+           g.valid_point_count > st->geometry[biggest].valid_point_count)) {
+        biggest = k;
+      }
+    }
+  }
+  if (biggest < 0) return 0;
+  PlaneFit plane;
+  plane.normal = st->geometry[biggest].normal;
+  plane.offset_m = st->geometry[biggest].offset_m;
+  plane.centroid_m = st->geometry[biggest].centroid_m;
+  int joined = 0;
+  for (const ContainerPair& p :
+       FindContainerPairs(frame, r.surfel_labels, r.surfels, st->geometry,
+                          st->index_of, eligible, group_of, plane,
+                          options.container)) {
+    uf->Union(p.near_index, p.far_index);
+    ++joined;
+  }
+  return joined;
+}
+
+// Hypotheses again after the container pass. It joins no support or
+// background surfel, so their hypotheses are the same surfel sets: their
+// flags carry over without refitting (MarkSupportAndBackground).
+void RebuildKeepingSupport(const GroupingState& st, UnionFind* uf,
+                           int* support, SegmentationResult* r) {
+  std::vector<Label> flagged;
+  const Label support_surfel = r->objects[*support].surfels.front();
+  for (const ObjectHypothesis& h : r->objects) {
+    if (h.is_support) flagged.push_back(h.surfels.front());
+  }
+  BuildHypotheses(st, uf, r);
+  for (std::size_t o = 0; o < r->objects.size(); ++o) {
+    ObjectHypothesis& h = r->objects[o];
+    const Label first = h.surfels.front();  // sorted: the smallest id
+    h.is_support =
+        std::find(flagged.begin(), flagged.end(), first) != flagged.end();
+    if (first == support_surfel) *support = static_cast<int>(o);
+  }
+}
+
 }  // namespace
 
 Status GroupSurfels(const Frame& frame, const GroupingOptions& options,
@@ -254,15 +319,20 @@ Status GroupSurfels(const Frame& frame, const GroupingOptions& options,
   }
   AttachSmallSurfels(&st, &uf);
   BuildHypotheses(st, &uf, result);
-  const int support = MarkSupportAndBackground(
-      st.geometry, st.graph, options.support, &result->objects);
+  int support = MarkSupportAndBackground(st.geometry, st.graph,
+                                         options.support, &result->objects);
+  if (options.container.enabled && support >= 0) {
+    st.container = ContainerPass(frame, options, *result, support, &st, &uf);
+    if (st.container > 0) RebuildKeepingSupport(st, &uf, &support, result);
+  }
   if (!result->message.empty()) result->message += "; ";
   result->message +=
       "grouping: " + std::to_string(st.graph.edges.size()) + " edges (" +
       std::to_string(st.convex) + " convex, " + std::to_string(st.flat) +
       " flat, " + std::to_string(st.concave) + " cut), " +
       std::to_string(st.coplanar) + " co-planar merges, " +
-      std::to_string(st.attached) + " small surfels attached, support " +
+      std::to_string(st.attached) + " small surfels attached, " +
+      std::to_string(st.container) + " container rims, support " +
       (support >= 0 ? std::to_string(result->objects[support].label)
                     : std::string("none"));
   return Status::Ok();

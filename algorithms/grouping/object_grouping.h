@@ -15,6 +15,7 @@
 #include "algorithms/core/results.h"
 #include "algorithms/core/status.h"
 #include "algorithms/grouping/adjacency_graph.h"
+#include "algorithms/grouping/container_rim.h"
 #include "algorithms/grouping/convexity.h"
 #include "algorithms/grouping/coplanarity.h"
 #include "algorithms/grouping/support_plane.h"
@@ -26,6 +27,11 @@ struct GroupingOptions {
   ConvexityOptions convexity;  // N lines, d_p < 0 (+ tolerance)
   CoplanarityOptions coplanarity;
   SupportOptions support;
+  // Open containers (not in the paper, off by default): the inside of a
+  // bowl, pot or cup joins its outer wall through the rim the outer wall's
+  // outline traces in front of it (container_rim.h). Runs after the support
+  // plane is found, on the hypotheses of the paper's passes.
+  ContainerOptions container;
   // The co-planarity pass of Sec. 3.2 (off: convexity merging only).
   bool use_coplanarity = true;
   // Points per surfel used by the tests (an even raster stride keeps the

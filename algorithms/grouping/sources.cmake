@@ -1,6 +1,7 @@
 # Sec. 3.2: perceptual grouping of surfels into object hypotheses.
 list(APPEND SG_ALGORITHMS_SOURCES
   grouping/adjacency_graph.cc
+  grouping/container_rim.cc
   grouping/convexity.cc
   grouping/coplanarity.cc
   grouping/object_grouping.cc

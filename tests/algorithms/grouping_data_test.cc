@@ -10,10 +10,10 @@
 // (or of their category, or "all") prints, for each such frame, every adjacency
 // edge and co-planar merge that joins surfels of different ground-truth objects
 // (false merges) or cuts surfels of one object (false cuts), with the
-// convexity lines' result. SG_GROUPING_SURFELS=normal_split[:valley] segments with
-// the normal-mode split (surfels.normal_split.enabled; the Table 2 variant)
-// instead of the default surfels ("normal_split+wide": with the wide-crease
-// bound too); the floors then do not apply.
+// convexity lines' result. SG_GROUPING_SURFELS=normal_split[:valley] segments
+// with the normal-mode split (surfels.normal_split.enabled; the Table 2
+// variant) instead of the default surfels ("normal_split+wide": with the
+// wide-crease bound too); the floors then do not apply.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,8 +61,7 @@ float NormalSplitValley(float fallback) {
   const char* v = std::getenv("SG_GROUPING_SURFELS");
   const std::string s = v == nullptr ? "" : v;
   const std::size_t colon = s.find(':');
-  return colon == std::string::npos ? fallback
-                                    : std::stof(s.substr(colon + 1));
+  return colon == std::string::npos ? fallback : std::stof(s.substr(colon + 1));
 }
 
 // "normal_split+wide" (after the valley, if any) also sets
@@ -222,8 +221,107 @@ void DumpDecisions(const Segmented& s, const GroupingOptions& options) {
   }
 }
 
+// SG_GROUPING_CAUSES=1 (diagnostic, not asserted): every ground-truth
+// object pixel outside the object's best hypothesis is charged to a cause:
+// unlabelled (surfel label 0), impure (in a surfel whose majority is another
+// object), not adjacent (in a surfel of the object that no chain of
+// adjacency edges between the object's own surfels links to a surfel of the
+// best hypothesis) or cut (linked, but not merged). Prints one line per
+// object that loses >= 2 % and the totals in recall points.
+struct CauseTotals {
+  double unlabelled = 0, impure = 0, not_adjacent = 0, cut = 0;
+  int objects = 0;
+};
+
+bool CausesWanted() { return std::getenv("SG_GROUPING_CAUSES") != nullptr; }
+
+void AccountCauses(const Segmented& s, const SegmentationResult& grouped,
+                   const eval::ObjectPrecisionRecallResult& pr,
+                   const GroupingOptions& options, CauseTotals* totals) {
+  const LabelImage& gt = *s.frame.ground_truth.object_labels;
+  const std::vector<Label> major = MajorityObject(s);
+  AdjacencyGraph graph;
+  ASSERT_TRUE(BuildAdjacencyGraph(s.frame, grouped.surfel_labels,
+                                  options.adjacency, &graph)
+                  .ok());
+  const std::size_t n = grouped.surfel_labels.MaxLabel() + 1;
+  std::vector<Label> object_of(n, kUnlabeled);
+  for (std::size_t i = 0; i < gt.data().size(); ++i) {
+    const Label l = grouped.surfel_labels.data()[i];
+    if (l != kUnlabeled) object_of[l] = grouped.object_labels.data()[i];
+  }
+  for (const eval::ObjectMatch& m : pr.objects) {
+    // Surfels of this object linked to the best hypothesis through edges
+    // between the object's own surfels.
+    std::vector<char> linked(n, 0);
+    std::vector<Label> stack;
+    for (std::size_t l = 1; l < n; ++l) {
+      if (major[l] == m.gt_label && object_of[l] == m.segment &&
+          m.segment != kUnlabeled) {
+        linked[l] = 1;
+        stack.push_back(static_cast<Label>(l));
+      }
+    }
+    while (!stack.empty()) {
+      const Label l = stack.back();
+      stack.pop_back();
+      for (const AdjacencyEdge& e : graph.edges) {
+        const Label o = e.a == l ? e.b : (e.b == l ? e.a : kUnlabeled);
+        if (o == kUnlabeled || linked[o] || major[o] != m.gt_label) continue;
+        linked[o] = 1;
+        stack.push_back(o);
+      }
+    }
+    double unl = 0, imp = 0, nadj = 0, cut = 0;
+    std::map<Label, int> lost_in;
+    for (std::size_t i = 0; i < gt.data().size(); ++i) {
+      if (gt.data()[i] != m.gt_label) continue;
+      if (m.segment != kUnlabeled &&
+          grouped.object_labels.data()[i] == m.segment)
+        continue;
+      const Label l = grouped.surfel_labels.data()[i];
+      if (l == kUnlabeled) {
+        ++unl;
+      } else if (major[l] != m.gt_label) {
+        ++imp;
+        ++lost_in[l];
+      } else if (!linked[l]) {
+        ++nadj;
+        ++lost_in[l];
+      } else {
+        ++cut;
+        ++lost_in[l];
+      }
+    }
+    const double g = static_cast<double>(m.gt_pixels);
+    if (m.precision < 0.97) {
+      std::printf("causes | %s gt %d precision %.3f (segment %d, %zu px)\n",
+                  s.frame.id.c_str(), m.gt_label, m.precision, m.segment,
+                  m.segment_pixels);
+    }
+    totals->unlabelled += unl / g;
+    totals->impure += imp / g;
+    totals->not_adjacent += nadj / g;
+    totals->cut += cut / g;
+    ++totals->objects;
+    if ((unl + imp + nadj + cut) / g < 0.02) continue;
+    std::printf(
+        "causes | %s gt %d (%zu px) recall %.3f: unlabelled %.0f impure %.0f "
+        "not-adjacent %.0f cut %.0f | lost in surfels:",
+        s.frame.id.c_str(), m.gt_label, m.gt_pixels, m.recall, unl, imp, nadj,
+        cut);
+    for (const auto& [l, c] : lost_in)
+      std::printf(" %d(%s%s,%d px)", l, major[l] == m.gt_label ? "" : "gt ",
+                  major[l] == m.gt_label ? (linked[l] ? "cut" : "nadj")
+                                         : std::to_string(major[l]).c_str(),
+                  c);
+    std::printf("\n");
+  }
+}
+
 struct Scores {
   eval::PrecisionRecallSummary part, object;
+  double mean_grouping_cpu_ms = 0.0;  // over frames (noisy: not asserted)
   std::vector<eval::PrecisionRecallSummary> part_cats, object_cats;
   double Category(const std::string& name, bool precision) const {
     for (const auto& c : object_cats) {
@@ -237,11 +335,14 @@ struct Scores {
 Scores Evaluate(const std::vector<Segmented>& samples,
                 const GroupingOptions& options, bool dump) {
   std::vector<eval::ObjectPrecisionRecallResult> part, object;
+  CauseTotals causes;
+  double sum_cpu_ms = 0.0;
   for (const Segmented& s : samples) {
     SegmentationResult seg = s.seg;
     const Status st = GroupSurfels(s.frame, options, &seg);
     EXPECT_TRUE(st.ok()) << s.frame.id << ": " << st.ToString();
     if (!st.ok()) continue;
+    sum_cpu_ms += seg.timings.back().cpu_ms;
     for (auto [level, out] : {std::pair{eval::GtLevel::kPart, &part},
                               std::pair{eval::GtLevel::kObject, &object}}) {
       eval::ObjectPrecisionRecallResult pr;
@@ -250,6 +351,8 @@ Scores Evaluate(const std::vector<Segmented>& samples,
                       .ok());
       out->push_back(pr);
     }
+    if (dump && CausesWanted())
+      AccountCauses(s, seg, object.back(), options, &causes);
     if (dump && Verbose(s.frame)) {
       const auto& pr = object.back();
       std::printf("%s (%s): object precision %.3f recall %.3f; %s\n",
@@ -263,7 +366,16 @@ Scores Evaluate(const std::vector<Segmented>& samples,
       MaybeWritePngs(s, seg);
     }
   }
+  if (causes.objects > 0) {
+    const double k = 100.0 / causes.objects;
+    std::printf(
+        "causes | total over %d objects, recall points: unlabelled %.2f "
+        "impure %.2f not-adjacent %.2f cut %.2f\n",
+        causes.objects, k * causes.unlabelled, k * causes.impure,
+        k * causes.not_adjacent, k * causes.cut);
+  }
   Scores r;
+  r.mean_grouping_cpu_ms = sum_cpu_ms / std::max<std::size_t>(1, object.size());
   EXPECT_TRUE(
       eval::SummarizeObjectPrecisionRecall(part, &r.part, &r.part_cats).ok());
   EXPECT_TRUE(
@@ -282,7 +394,7 @@ void Print(const char* name, const Scores& r) {
     std::printf(" %s %5.2f / %5.2f |", c.category.c_str(),
                 100 * c.mean_precision, 100 * c.mean_recall);
   }
-  std::printf("\n");
+  std::printf(" grouping cpu %.2f ms per frame |\n", r.mean_grouping_cpu_ms);
 }
 
 struct Variant {
@@ -313,6 +425,39 @@ std::vector<Variant> Variants() {
   o = GroupingOptions();
   o.convexity.crease_sections = false;
   v.push_back({"sections along the contacts' axis (session 3)", o});
+  // Table 2's surfelgrasp-variant grouping (with SG_GROUPING_SURFELS=
+  // normal_split+wide these are its surfels too), the container rims and
+  // their sensitivity: diagnostics, run only when SG_GROUPING_SURFELS or
+  // SG_GROUPING_ONLY is set (CI time).
+  const char* only = std::getenv("SG_GROUPING_ONLY");
+  if (only == nullptr && std::getenv("SG_GROUPING_SURFELS") == nullptr) {
+    return v;
+  }
+  o = GroupingOptions();
+  o.coplanarity.occluded_parts = true;
+  o.convexity.tangent_planes = true;
+  v.push_back({"variant: occluded parts + tangent planes", o});
+  o.container.enabled = true;
+  v.push_back({"variant + container rims", o});
+  // Sensitivity of the container rule (parameters chosen on osd-learn).
+  GroupingOptions x = o;
+  x.container.min_arc_angle_rad = 0.6981317f;
+  v.push_back({"variant + rims, arc 40 deg", x});
+  x = o;
+  x.container.max_rim_rms_m = 0.006f;
+  v.push_back({"variant + rims, rim rms 6 mm", x});
+  x = o;
+  x.container.min_wall_angle_rad = 0.7853982f;
+  v.push_back({"variant + rims, wall 45 deg", x});
+  x = o;
+  x.container.min_inside_fraction = 0.8f;
+  v.push_back({"variant + rims, inside 0.8", x});
+  // SG_GROUPING_ONLY=<substring>: only the variants whose name has it.
+  if (only != nullptr) {
+    std::erase_if(v, [only](const Variant& x) {
+      return std::string(x.name).find(only) == std::string::npos;
+    });
+  }
   return v;
 }
 
@@ -323,12 +468,14 @@ TEST(GroupingDataTest, OsdLearnVariants) {
   ASSERT_EQ(samples.size(), 45u) << "every frame loads and segments";
   Scores defaults;
   for (const Variant& v : Variants()) {
-    const Scores r =
-        Evaluate(samples, v.options, std::string(v.name) == "default");
+    const Scores r = Evaluate(samples, v.options,
+                              std::string(v.name) == "default" ||
+                                  std::string(v.name).starts_with("variant"));
     Print(v.name, r);
     if (std::string(v.name) == "default") defaults = r;
   }
-  if (NormalSplitSurfels()) GTEST_SKIP() << "floors are for the default surfels";
+  if (NormalSplitSurfels())
+    GTEST_SKIP() << "floors are for the default surfels";
   EXPECT_GE(defaults.object.mean_precision, kFloorObjectPrecision);
   EXPECT_GE(defaults.object.mean_recall, kFloorObjectRecall);
   EXPECT_GE(defaults.part.mean_recall, kFloorPartRecall);

@@ -2,6 +2,7 @@ sg_add_test(grouping_tests
   SOURCES
     synthetic_scene.cc
     adjacency_graph_test.cc
+    container_rim_test.cc
     convexity_test.cc
     coplanarity_test.cc
     object_grouping_test.cc
