@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <numbers>
 
 namespace sg {
 
@@ -147,10 +148,10 @@ Rim FitRim(const Frame& frame, const std::vector<std::uint32_t>& pixels,
   if (std::sqrt(res2 / n) > o.max_rim_rms_m) return rim;
   // Arc seen: 2 pi minus the largest gap between consecutive angles.
   std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + 2 * M_PI - angles.back();
+  double gap = angles.front() + 2 * std::numbers::pi - angles.back();
   for (std::size_t k = 1; k < angles.size(); ++k)
     gap = std::max(gap, angles[k] - angles[k - 1]);
-  if (2 * M_PI - gap < o.min_arc_angle_rad) return rim;
+  if (2 * std::numbers::pi - gap < o.min_arc_angle_rad) return rim;
   // The near rim bulges towards the camera: its points are nearer to the
   // camera's foot on the plane than the centre is.
   const Eigen::Vector2d camera = pf.Project(Eigen::Vector3f::Zero());
