@@ -42,6 +42,10 @@
 
 namespace sg {
 
+// No paper values: the defaults were chosen on osd-learn (the only OSD split
+// here; method_notes gives the sensitivity) and the generated bowl's
+// hemispherical outer wall (mean normal 42 deg from the table's: hence a
+// 30 deg wall bound; osd-learn's walls are 78-90 deg, box tops 2-12 deg).
 struct ContainerOptions {
   // Off = the paper (adjacency and co-planarity only).
   bool enabled = false;
