@@ -28,6 +28,8 @@ function(sg_add_library name)
   set_target_properties(sg_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+option(SG_UNITY_TESTS "Compile the test executables as unity batches" ON)
+
 # sg_add_test(<name> SOURCES ... LIBS ...)
 # One GoogleTest executable per test folder; every TEST becomes a ctest case.
 function(sg_add_test name)
@@ -40,6 +42,18 @@ function(sg_add_test name)
   # 8.7 -> 6.2 s, ...) and the tests spend their time in library code. The
   # later -O wins, so this overrides CMAKE_CXX_FLAGS_RELEASE's -O3 here only.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # Unity build: each batch of up to 8 test files compiles as one TU, so
+  # GoogleTest/GoogleMock, Eigen and the project headers are parsed and their
+  # templates instantiated once per batch instead of once per file (6 test
+  # files: 39 CPU-s separately, 9.8 s as one TU). Test files therefore must
+  # not clash in their file-local names (anonymous namespaces, statics,
+  # macros): give helpers names that say what they build. Always on (also
+  # under ccache), so that a clash shows in every build, not only on CI;
+  # SG_UNITY_TESTS=OFF compiles file by file.
+  if(SG_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                          UNITY_BUILD_BATCH_SIZE 8)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "SG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # After the discovered tests: their expected costs, so that ctest -j starts

@@ -6,8 +6,8 @@
 # Included by every test directory (sg_add_test, TEST_INCLUDE_FILES); names
 # not defined in a directory are ignored. Refresh with the numbers of a
 # later run when tests are added or become much slower.
-set_tests_properties("PclBaselinesDataTest.OsdObjectPrecisionRecall" PROPERTIES COST 43)
-set_tests_properties("PclBaselinesDataTest.OsdVccsBoundaries" PROPERTIES COST 33)
+set_tests_properties("PclBaselinesDataTest.OsdObjectPrecisionRecall" PROPERTIES COST 10)
+set_tests_properties("PclBaselinesDataTest.OsdVccsBoundaries" PROPERTIES COST 10)
 set_tests_properties("SuperpixelOsdTest.BaselinesAtTheSurfelsSegmentCount" PROPERTIES COST 32)
 set_tests_properties("EveryMethod/ProcessHostileTest.CleanResultOrClearError/quickshift_large_2000x1500  # GetParam() = (\"quickshift\", \"large_2000x1500\")" PROPERTIES COST 20)
 set_tests_properties("RefinementAblationDataTest.NoneAnnealingCeresOnOsdLearn" PROPERTIES COST 17)

@@ -10,13 +10,13 @@ namespace {
 using testing::BestSegments;
 using testing::MakeTwoSeparatedBoxes;
 
-const Frame& Boxes() {
+const Frame& TabletopBoxes() {
   static const Frame* const frame = new Frame(MakeTwoSeparatedBoxes());
   return *frame;
 }
 
 void ExpectTwoBoxesAndSupport(const SegmentationResult& r) {
-  const Frame& f = Boxes();
+  const Frame& f = TabletopBoxes();
   for (std::size_t i = 0; i < f.size(); ++i)
     if (!f.IsValid(i)) {
       ASSERT_EQ(r.object_labels[i], kUnlabeled);
@@ -42,7 +42,7 @@ void ExpectTwoBoxesAndSupport(const SegmentationResult& r) {
 
 TEST(TabletopSegmenterTest, OrganizedPlaneGivesTwoBoxesAndTheSupport) {
   SegmentationResult r;
-  const Status s = TabletopSegmenter().Segment(Boxes(), &r);
+  const Status s = TabletopSegmenter().Segment(TabletopBoxes(), &r);
   ASSERT_TRUE(s.ok()) << s.ToString();
   ExpectTwoBoxesAndSupport(r);
 }
@@ -51,7 +51,7 @@ TEST(TabletopSegmenterTest, RansacPlaneGivesTwoBoxesAndTheSupport) {
   TabletopOptions o;
   o.plane_method = TabletopPlaneMethod::kRansac;
   SegmentationResult r;
-  const Status s = TabletopSegmenter(o).Segment(Boxes(), &r);
+  const Status s = TabletopSegmenter(o).Segment(TabletopBoxes(), &r);
   ASSERT_TRUE(s.ok()) << s.ToString();
   ExpectTwoBoxesAndSupport(r);
 }
@@ -62,8 +62,8 @@ TEST(TabletopSegmenterTest, IsDeterministic) {
     TabletopOptions o;
     o.plane_method = method;
     SegmentationResult a, b;
-    ASSERT_TRUE(TabletopSegmenter(o).Segment(Boxes(), &a).ok());
-    ASSERT_TRUE(TabletopSegmenter(o).Segment(Boxes(), &b).ok());
+    ASSERT_TRUE(TabletopSegmenter(o).Segment(TabletopBoxes(), &a).ok());
+    ASSERT_TRUE(TabletopSegmenter(o).Segment(TabletopBoxes(), &b).ok());
     EXPECT_EQ(a.object_labels.data(), b.object_labels.data());
   }
 }
@@ -88,7 +88,7 @@ TEST(TabletopSegmenterTest, FailsCleanly) {
   EXPECT_NE(s.message().find("too small"), std::string::npos);
   TabletopOptions bad;
   bad.max_height_m = 0.0f;
-  EXPECT_EQ(TabletopSegmenter(bad).Segment(Boxes(), &r).code(),
+  EXPECT_EQ(TabletopSegmenter(bad).Segment(TabletopBoxes(), &r).code(),
             StatusCode::kInvalidArgument);
 }
 

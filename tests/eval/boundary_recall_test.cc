@@ -11,21 +11,21 @@ using testing::MakeGridPoints;
 using testing::MakeLabels;
 
 // GT boundary at u = 2, 3; segmentation boundary one pixel right (u = 3, 4).
-const LabelImage kGt = MakeLabels({{1, 1, 1, 2, 2, 2}});
-const LabelImage kSeg = MakeLabels({{1, 1, 1, 1, 2, 2}});
+const LabelImage kBrGt = MakeLabels({{1, 1, 1, 2, 2, 2}});
+const LabelImage kBrSeg = MakeLabels({{1, 1, 1, 1, 2, 2}});
 
 TEST(BoundaryRecall2dTest, CountsGtBoundaryPixelsWithinTolerance) {
   BoundaryRecallOptions options;
   options.tolerance_px = 0.0f;
   BoundaryRecallResult r;
-  ASSERT_TRUE(ComputeBoundaryRecall2d(kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall2d(kBrGt, kBrSeg, options, &r).ok());
   EXPECT_EQ(r.gt_boundary_pixels, 2u);
   EXPECT_EQ(r.seg_boundary_pixels, 2u);
   EXPECT_EQ(r.recalled_pixels, 1u);  // u = 3 only
   EXPECT_DOUBLE_EQ(r.recall, 0.5);
   EXPECT_EQ(r.segment_count, 2);
   options.tolerance_px = 1.0f;
-  ASSERT_TRUE(ComputeBoundaryRecall2d(kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall2d(kBrGt, kBrSeg, options, &r).ok());
   EXPECT_DOUBLE_EQ(r.recall, 1.0);
 }
 
@@ -67,7 +67,7 @@ TEST(BoundaryRecall2dTest, BackgroundLabelsMergeOrAreIgnored) {
 
 TEST(BoundaryRecall2dTest, NoSegmentationBoundaryRecallsNothing) {
   BoundaryRecallResult r;
-  ASSERT_TRUE(ComputeBoundaryRecall2d(kGt, MakeLabels({{4, 4, 4, 4, 4, 4}}),
+  ASSERT_TRUE(ComputeBoundaryRecall2d(kBrGt, MakeLabels({{4, 4, 4, 4, 4, 4}}),
                                       BoundaryRecallOptions(), &r)
                   .ok());
   EXPECT_EQ(r.seg_boundary_pixels, 0u);
@@ -79,10 +79,10 @@ TEST(BoundaryRecall3dTest, ToleranceIsInMetres) {
   BoundaryRecallOptions options;
   options.tolerance_m = 0.005f;
   BoundaryRecallResult r;
-  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kBrGt, kBrSeg, options, &r).ok());
   EXPECT_DOUBLE_EQ(r.recall, 0.5);  // u = 2 is 1 cm from the nearest
   options.tolerance_m = 0.011f;
-  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kBrGt, kBrSeg, options, &r).ok());
   EXPECT_DOUBLE_EQ(r.recall, 1.0);
 }
 
@@ -95,8 +95,9 @@ TEST(BoundaryRecall3dTest, DepthJumpSeparatesPixelNeighbours) {
   options.tolerance_m = 0.011f;
   options.tolerance_px = 1.0f;
   BoundaryRecallResult r3, r2;
-  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kGt, kSeg, options, &r3).ok());
-  ASSERT_TRUE(ComputeBoundaryRecall2d(kGt, kSeg, options, &r2).ok());
+  ASSERT_TRUE(
+      ComputeBoundaryRecall3d(points, kBrGt, kBrSeg, options, &r3).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall2d(kBrGt, kBrSeg, options, &r2).ok());
   EXPECT_DOUBLE_EQ(r3.recall, 0.5);
   EXPECT_DOUBLE_EQ(r2.recall, 1.0);
 }
@@ -107,7 +108,7 @@ TEST(BoundaryRecall3dTest, InvalidPointsTakeNoPart) {
   BoundaryRecallOptions options;
   options.tolerance_m = 0.011f;
   BoundaryRecallResult r;
-  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeBoundaryRecall3d(points, kBrGt, kBrSeg, options, &r).ok());
   // u = 3 (label 1) now has only label-1 or invalid neighbours, so the
   // segmentation has no boundary left and nothing is recalled.
   EXPECT_EQ(r.seg_boundary_pixels, 0u);
@@ -120,33 +121,33 @@ TEST(BoundaryRecall3dTest, FrameOverloadMatchesPointOverload) {
   frame.points = MakeGridPoints(6, 1, 0.01f, 1.0f);
   BoundaryRecallResult r;
   ASSERT_TRUE(
-      ComputeBoundaryRecall3d(frame, kGt, kSeg, BoundaryRecallOptions(), &r)
+      ComputeBoundaryRecall3d(frame, kBrGt, kBrSeg, BoundaryRecallOptions(), &r)
           .ok());
   EXPECT_DOUBLE_EQ(r.recall, 0.5);
-  const Status bad = ComputeBoundaryRecall3d(Frame::Allocate("x", 5, 1), kGt,
-                                             kSeg, BoundaryRecallOptions(), &r);
+  const Status bad = ComputeBoundaryRecall3d(
+      Frame::Allocate("x", 5, 1), kBrGt, kBrSeg, BoundaryRecallOptions(), &r);
   EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
 }
 
 TEST(BoundaryRecallTest, RejectsBadInputs) {
   BoundaryRecallResult r;
   const BoundaryRecallOptions ok;
-  EXPECT_FALSE(ComputeBoundaryRecall2d(LabelImage(), kSeg, ok, &r).ok());
-  EXPECT_FALSE(ComputeBoundaryRecall2d(kGt, LabelImage(5, 1), ok, &r).ok());
-  EXPECT_FALSE(ComputeBoundaryRecall2d(kGt, kSeg, ok, nullptr).ok());
-  EXPECT_FALSE(
-      ComputeBoundaryRecall3d(std::vector<Eigen::Vector3f>(), kGt, kSeg, ok, &r)
-          .ok());
+  EXPECT_FALSE(ComputeBoundaryRecall2d(LabelImage(), kBrSeg, ok, &r).ok());
+  EXPECT_FALSE(ComputeBoundaryRecall2d(kBrGt, LabelImage(5, 1), ok, &r).ok());
+  EXPECT_FALSE(ComputeBoundaryRecall2d(kBrGt, kBrSeg, ok, nullptr).ok());
+  EXPECT_FALSE(ComputeBoundaryRecall3d(std::vector<Eigen::Vector3f>(), kBrGt,
+                                       kBrSeg, ok, &r)
+                   .ok());
   BoundaryRecallOptions bad;
   bad.tolerance_m = 0.0f;
   std::string why;
   EXPECT_FALSE(bad.IsValid(&why));
-  EXPECT_FALSE(ComputeBoundaryRecall3d(MakeGridPoints(6, 1, 0.01f, 1.0f), kGt,
-                                       kSeg, bad, &r)
+  EXPECT_FALSE(ComputeBoundaryRecall3d(MakeGridPoints(6, 1, 0.01f, 1.0f), kBrGt,
+                                       kBrSeg, bad, &r)
                    .ok());
   bad = ok;
   bad.tolerance_px = -1.0f;
-  EXPECT_FALSE(ComputeBoundaryRecall2d(kGt, kSeg, bad, &r).ok());
+  EXPECT_FALSE(ComputeBoundaryRecall2d(kBrGt, kBrSeg, bad, &r).ok());
 }
 
 }  // namespace

@@ -10,15 +10,15 @@ namespace {
 using testing::MakeLabels;
 
 // Objects 10 (3 px) and 20 (2 px) on table label 1.
-const LabelImage kGt = MakeLabels({{10, 10, 10, 20, 20, 1}});
-const LabelImage kSeg = MakeLabels({{5, 5, 6, 6, 6, 6}});
+const LabelImage kOprGt = MakeLabels({{10, 10, 10, 20, 20, 1}});
+const LabelImage kOprSeg = MakeLabels({{5, 5, 6, 6, 6, 6}});
 
 TEST(ObjectPrecisionRecallTest, KnownAnswer) {
   ObjectPrecisionRecallOptions options;
   options.background_gt_labels = {1};
   options.category = "boxes";
   ObjectPrecisionRecallResult r;
-  ASSERT_TRUE(ComputeObjectPrecisionRecall(kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeObjectPrecisionRecall(kOprGt, kOprSeg, options, &r).ok());
   ASSERT_EQ(r.objects.size(), 2u);
   // Object 10: best segment 5 (2 px of 2) -> P = 1, R = 2/3.
   EXPECT_EQ(r.objects[0].gt_label, 10);
@@ -40,7 +40,7 @@ TEST(ObjectPrecisionRecallTest, UnsegmentedPixelsCostRecall) {
   ObjectPrecisionRecallOptions options;
   options.background_gt_labels = {1};
   ObjectPrecisionRecallResult r;
-  ASSERT_TRUE(ComputeObjectPrecisionRecall(kGt, seg, options, &r).ok());
+  ASSERT_TRUE(ComputeObjectPrecisionRecall(kOprGt, seg, options, &r).ok());
   EXPECT_DOUBLE_EQ(r.objects[0].precision, 1.0);
   EXPECT_DOUBLE_EQ(r.objects[0].recall, 1.0 / 3.0);
   EXPECT_EQ(r.objects[1].segment, kUnlabeled);  // nothing touches object 20
@@ -121,17 +121,19 @@ TEST(ObjectPrecisionRecallTest, SummarizesOverObjectsAndCategories) {
 TEST(ObjectPrecisionRecallTest, RejectsBadInputs) {
   ObjectPrecisionRecallResult r;
   const ObjectPrecisionRecallOptions ok;
-  EXPECT_FALSE(ComputeObjectPrecisionRecall(LabelImage(), kSeg, ok, &r).ok());
   EXPECT_FALSE(
-      ComputeObjectPrecisionRecall(kGt, LabelImage(3, 2), ok, &r).ok());
-  EXPECT_FALSE(ComputeObjectPrecisionRecall(kGt, kSeg, ok, nullptr).ok());
+      ComputeObjectPrecisionRecall(LabelImage(), kOprSeg, ok, &r).ok());
+  EXPECT_FALSE(
+      ComputeObjectPrecisionRecall(kOprGt, LabelImage(3, 2), ok, &r).ok());
+  EXPECT_FALSE(ComputeObjectPrecisionRecall(kOprGt, kOprSeg, ok, nullptr).ok());
   ObjectPrecisionRecallOptions all_background;
   all_background.background_gt_labels = {1, 10, 20};
-  EXPECT_EQ(ComputeObjectPrecisionRecall(kGt, kSeg, all_background, &r).code(),
-            StatusCode::kFailedPrecondition);
+  EXPECT_EQ(
+      ComputeObjectPrecisionRecall(kOprGt, kOprSeg, all_background, &r).code(),
+      StatusCode::kFailedPrecondition);
   ObjectPrecisionRecallOptions bad;
   bad.background_gt_labels = {0};
-  EXPECT_FALSE(ComputeObjectPrecisionRecall(kGt, kSeg, bad, &r).ok());
+  EXPECT_FALSE(ComputeObjectPrecisionRecall(kOprGt, kOprSeg, bad, &r).ok());
 }
 
 }  // namespace

@@ -12,15 +12,15 @@ using testing::MakeLabels;
 
 // GT: two 2x2 regions. Segment 1 (5 px) covers region 1 and leaks one pixel
 // into region 2; segment 2 (3 px) lies inside region 2.
-const LabelImage kGt = MakeLabels({{1, 1, 2, 2},  //
-                                   {1, 1, 2, 2}});
-const LabelImage kSeg = MakeLabels({{1, 1, 1, 2},  //
-                                    {1, 1, 2, 2}});
+const LabelImage kUeGt = MakeLabels({{1, 1, 2, 2},  //
+                                     {1, 1, 2, 2}});
+const LabelImage kUeSeg = MakeLabels({{1, 1, 1, 2},  //
+                                      {1, 1, 2, 2}});
 
 TEST(Undersegmentation2dTest, KnownAnswer) {
   UndersegmentationResult r;
   ASSERT_TRUE(
-      ComputeUndersegmentation2d(kGt, kSeg, UndersegmentationOptions(), &r)
+      ComputeUndersegmentation2d(kUeGt, kUeSeg, UndersegmentationOptions(), &r)
           .ok());
   // Veksler/Papon: region 1 -> |s1| = 5; region 2 -> |s1| + |s2| = 8;
   // (13 - 8) / 8.
@@ -35,7 +35,7 @@ TEST(Undersegmentation2dTest, KnownAnswer) {
 TEST(Undersegmentation2dTest, PerfectSegmentationHasZeroError) {
   UndersegmentationResult r;
   ASSERT_TRUE(
-      ComputeUndersegmentation2d(kGt, kGt, UndersegmentationOptions(), &r)
+      ComputeUndersegmentation2d(kUeGt, kUeGt, UndersegmentationOptions(), &r)
           .ok());
   EXPECT_DOUBLE_EQ(r.error, 0.0);
   EXPECT_DOUBLE_EQ(r.np_error, 0.0);
@@ -45,17 +45,17 @@ TEST(Undersegmentation2dTest, OverlapFractionDropsSmallLeaks) {
   UndersegmentationOptions options;
   options.min_overlap_fraction = 0.25;  // 1 px of 5 is 20 %: not counted
   UndersegmentationResult r;
-  ASSERT_TRUE(ComputeUndersegmentation2d(kGt, kSeg, options, &r).ok());
+  ASSERT_TRUE(ComputeUndersegmentation2d(kUeGt, kUeSeg, options, &r).ok());
   EXPECT_DOUBLE_EQ(r.error, 0.0);
   EXPECT_DOUBLE_EQ(r.np_error, 2.0 / 8.0);  // N-P has no threshold
 }
 
 TEST(Undersegmentation2dTest, UnsegmentedPixelsLeaveN) {
-  LabelImage seg = kSeg;
+  LabelImage seg = kUeSeg;
   seg.at(3, 1) = 0;
   UndersegmentationResult r;
   ASSERT_TRUE(
-      ComputeUndersegmentation2d(kGt, seg, UndersegmentationOptions(), &r)
+      ComputeUndersegmentation2d(kUeGt, seg, UndersegmentationOptions(), &r)
           .ok());
   EXPECT_EQ(r.evaluated_pixels, 7u);
   EXPECT_EQ(r.unsegmented_pixels, 1u);
@@ -85,7 +85,7 @@ TEST(Undersegmentation3dTest, CountsOnlyFinitePoints) {
   auto points = MakeGridPoints(4, 2, 0.01f, 1.0f);
   points[0] = testing::NanPoint();
   UndersegmentationResult r;
-  ASSERT_TRUE(ComputeUndersegmentation3d(points, kGt, kSeg,
+  ASSERT_TRUE(ComputeUndersegmentation3d(points, kUeGt, kUeSeg,
                                          UndersegmentationOptions(), &r)
                   .ok());
   // |s1| = 4, |s2| = 3, N = 7: (4 + 4 + 3 - 7) / 7; N-P (1 + 1 + 0) / 7.
@@ -95,7 +95,7 @@ TEST(Undersegmentation3dTest, CountsOnlyFinitePoints) {
   Frame frame = Frame::Allocate("f", 4, 2);
   frame.points = points;
   UndersegmentationResult rf;
-  ASSERT_TRUE(ComputeUndersegmentation3d(frame, kGt, kSeg,
+  ASSERT_TRUE(ComputeUndersegmentation3d(frame, kUeGt, kUeSeg,
                                          UndersegmentationOptions(), &rf)
                   .ok());
   EXPECT_DOUBLE_EQ(rf.error, r.error);
@@ -104,17 +104,18 @@ TEST(Undersegmentation3dTest, CountsOnlyFinitePoints) {
 TEST(UndersegmentationTest, RejectsBadInputs) {
   UndersegmentationResult r;
   const UndersegmentationOptions ok;
-  EXPECT_FALSE(ComputeUndersegmentation2d(LabelImage(), kSeg, ok, &r).ok());
-  EXPECT_FALSE(ComputeUndersegmentation2d(kGt, LabelImage(4, 1), ok, &r).ok());
-  EXPECT_FALSE(ComputeUndersegmentation2d(kGt, kSeg, ok, nullptr).ok());
-  EXPECT_EQ(ComputeUndersegmentation2d(kGt, LabelImage(4, 2), ok, &r).code(),
+  EXPECT_FALSE(ComputeUndersegmentation2d(LabelImage(), kUeSeg, ok, &r).ok());
+  EXPECT_FALSE(
+      ComputeUndersegmentation2d(kUeGt, LabelImage(4, 1), ok, &r).ok());
+  EXPECT_FALSE(ComputeUndersegmentation2d(kUeGt, kUeSeg, ok, nullptr).ok());
+  EXPECT_EQ(ComputeUndersegmentation2d(kUeGt, LabelImage(4, 2), ok, &r).code(),
             StatusCode::kFailedPrecondition);  // nothing segmented
   EXPECT_FALSE(ComputeUndersegmentation3d(MakeGridPoints(3, 2, 0.01f, 1.0f),
-                                          kGt, kSeg, ok, &r)
+                                          kUeGt, kUeSeg, ok, &r)
                    .ok());
   UndersegmentationOptions bad;
   bad.min_overlap_fraction = 1.0;
-  EXPECT_FALSE(ComputeUndersegmentation2d(kGt, kSeg, bad, &r).ok());
+  EXPECT_FALSE(ComputeUndersegmentation2d(kUeGt, kUeSeg, bad, &r).ok());
 }
 
 }  // namespace

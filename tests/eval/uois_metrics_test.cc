@@ -9,8 +9,8 @@ namespace {
 
 using testing::MakeLabels;
 
-const LabelImage kGt = MakeLabels({{1, 1, 1, 2, 2, 2}});
-const LabelImage kSeg = MakeLabels({{5, 5, 6, 6, 6, 0}});
+const LabelImage kUoisGt = MakeLabels({{1, 1, 1, 2, 2, 2}});
+const LabelImage kUoisSeg = MakeLabels({{5, 5, 6, 6, 6, 0}});
 
 UoisOptions WithTolerance(double fraction) {
   UoisOptions options;
@@ -20,7 +20,8 @@ UoisOptions WithTolerance(double fraction) {
 
 TEST(UoisMetricsTest, OverlapScoresAfterHungarianMatching) {
   UoisResult r;
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, kSeg, WithTolerance(0.0), &r).ok());
+  ASSERT_TRUE(
+      ComputeUoisMetrics(kUoisGt, kUoisSeg, WithTolerance(0.0), &r).ok());
   // F(1,5) = 0.8, F(1,6) = 1/3, F(2,6) = 2/3: match 1-5 and 2-6.
   ASSERT_EQ(r.objects.size(), 2u);
   EXPECT_EQ(r.objects[0].segment, 5);
@@ -42,13 +43,15 @@ TEST(UoisMetricsTest, BoundaryScoresDependOnTolerance) {
   // Boundaries: GT {u=2 of 1, u=3 of 2}; segments {u=1 of 5, u=2 and u=4
   // of 6}. Exact (r = 0): no pixel coincides with its matched boundary.
   UoisResult r;
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, kSeg, WithTolerance(0.0), &r).ok());
+  ASSERT_TRUE(
+      ComputeUoisMetrics(kUoisGt, kUoisSeg, WithTolerance(0.0), &r).ok());
   EXPECT_EQ(r.boundary_tolerance_px, 0);
   EXPECT_DOUBLE_EQ(r.boundary_precision, 0.0);
   EXPECT_DOUBLE_EQ(r.boundary_recall, 0.0);
   EXPECT_DOUBLE_EQ(r.boundary_f, 0.0);
   // r = ceil(0.1 * sqrt(37)) = 1 px: every boundary pixel is matched.
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, kSeg, WithTolerance(0.1), &r).ok());
+  ASSERT_TRUE(
+      ComputeUoisMetrics(kUoisGt, kUoisSeg, WithTolerance(0.1), &r).ok());
   EXPECT_EQ(r.boundary_tolerance_px, 1);
   EXPECT_DOUBLE_EQ(r.boundary_precision, 1.0);
   EXPECT_DOUBLE_EQ(r.boundary_recall, 1.0);
@@ -80,31 +83,33 @@ TEST(UoisMetricsTest, BackgroundIsNoObjectButCountsAsFalsePositive) {
 TEST(UoisMetricsTest, DegenerateFramesFollowXieConventions) {
   UoisResult r;
   const LabelImage nothing(6, 1);
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, nothing, UoisOptions(), &r).ok());
+  ASSERT_TRUE(ComputeUoisMetrics(kUoisGt, nothing, UoisOptions(), &r).ok());
   EXPECT_DOUBLE_EQ(r.overlap_precision, 1.0);
   EXPECT_DOUBLE_EQ(r.overlap_recall, 0.0);
   EXPECT_DOUBLE_EQ(r.overlap_f, 0.0);
   EXPECT_DOUBLE_EQ(r.detected_fraction, 0.0);
   UoisOptions all_background;
   all_background.background_gt_labels = {1, 2};
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, kSeg, all_background, &r).ok());
+  ASSERT_TRUE(ComputeUoisMetrics(kUoisGt, kUoisSeg, all_background, &r).ok());
   EXPECT_DOUBLE_EQ(r.overlap_precision, 0.0);
   EXPECT_DOUBLE_EQ(r.overlap_recall, 1.0);
   EXPECT_DOUBLE_EQ(r.boundary_f, 0.0);
-  ASSERT_TRUE(ComputeUoisMetrics(kGt, nothing, all_background, &r).ok());
+  ASSERT_TRUE(ComputeUoisMetrics(kUoisGt, nothing, all_background, &r).ok());
   EXPECT_DOUBLE_EQ(r.overlap_f, 1.0);
   EXPECT_DOUBLE_EQ(r.detected_fraction, 1.0);
 }
 
 TEST(UoisMetricsTest, RejectsBadInputs) {
   UoisResult r;
-  EXPECT_FALSE(ComputeUoisMetrics(LabelImage(), kSeg, UoisOptions(), &r).ok());
   EXPECT_FALSE(
-      ComputeUoisMetrics(kGt, LabelImage(5, 1), UoisOptions(), &r).ok());
-  EXPECT_FALSE(ComputeUoisMetrics(kGt, kSeg, UoisOptions(), nullptr).ok());
+      ComputeUoisMetrics(LabelImage(), kUoisSeg, UoisOptions(), &r).ok());
+  EXPECT_FALSE(
+      ComputeUoisMetrics(kUoisGt, LabelImage(5, 1), UoisOptions(), &r).ok());
+  EXPECT_FALSE(
+      ComputeUoisMetrics(kUoisGt, kUoisSeg, UoisOptions(), nullptr).ok());
   UoisOptions bad;
   bad.detection_f_threshold = 0.0;
-  EXPECT_FALSE(ComputeUoisMetrics(kGt, kSeg, bad, &r).ok());
+  EXPECT_FALSE(ComputeUoisMetrics(kUoisGt, kUoisSeg, bad, &r).ok());
   bad = WithTolerance(-0.1);
   std::string why;
   EXPECT_FALSE(bad.IsValid(&why));

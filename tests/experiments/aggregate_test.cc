@@ -17,8 +17,8 @@ const AggregateRow* Find(const std::vector<AggregateRow>& rows,
   return nullptr;
 }
 
-FrameRecord Frame(const std::string& id, std::size_t index,
-                  const std::string& category, double br) {
+FrameRecord AggregateFrame(const std::string& id, std::size_t index,
+                           const std::string& category, double br) {
   FrameRecord r;
   r.frame = id;
   r.index = index;
@@ -35,9 +35,9 @@ ExperimentConfig Config() {
 }
 
 TEST(AggregateTest, FramesPerCategoryAndFailures) {
-  std::vector<FrameRecord> records = {Frame("a", 0, "boxes", 0.8),
-                                      Frame("b", 1, "boxes", 0.6),
-                                      Frame("c", 2, "cylindric", 1.0)};
+  std::vector<FrameRecord> records = {AggregateFrame("a", 0, "boxes", 0.8),
+                                      AggregateFrame("b", 1, "boxes", 0.6),
+                                      AggregateFrame("c", 2, "cylindric", 1.0)};
   FrameRecord failed;
   failed.frame = "d";
   failed.index = 3;

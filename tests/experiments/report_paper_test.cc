@@ -19,15 +19,15 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-fs::path SourceDir() {
+fs::path PaperSourceDir() {
   const char* env = std::getenv("SG_SOURCE_DIR");
   return env && *env ? fs::path(env) : fs::path(SG_TEST_SOURCE_DIR);
 }
 
 ReportedNumbers Repo() {
   ReportedNumbers n;
-  const Status s =
-      ReadReportedNumbers((SourceDir() / "paper" / "reported").string(), &n);
+  const Status s = ReadReportedNumbers(
+      (PaperSourceDir() / "paper" / "reported").string(), &n);
   EXPECT_TRUE(s.ok()) << s.ToString();
   return n;
 }
@@ -87,7 +87,7 @@ void ExpectTranscribed(const std::string& text, const std::string& table,
 
 // paper/reported/*.csv against the paper's own text (../shared/paper).
 TEST(ReportPaperTest, CsvsMatchThePaperText) {
-  const fs::path paper_dir = SourceDir() / ".." / "shared" / "paper";
+  const fs::path paper_dir = PaperSourceDir() / ".." / "shared" / "paper";
   if (!fs::is_directory(paper_dir)) {
     GTEST_SKIP() << "../shared/paper not found: cannot check the "
                     "transcription against the paper text";
@@ -128,7 +128,7 @@ TEST(ReportPaperTest, BadReportedFilesAreNamed) {
   EXPECT_THAT(s.message(), HasSubstr("table1_wrgbd.csv"));
   for (const char* f :
        {"table1_wrgbd.csv", "table2_osd.csv", "table3_cornell.csv"}) {
-    fs::copy_file(SourceDir() / "paper" / "reported" / f, dir.path() / f);
+    fs::copy_file(PaperSourceDir() / "paper" / "reported" / f, dir.path() / f);
   }
   ASSERT_TRUE(ReadReportedNumbers(dir.path().string(), &n).ok());
   testing::WriteText(dir.path() / "table2_osd.csv",

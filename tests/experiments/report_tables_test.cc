@@ -19,7 +19,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-fs::path SourceDir() {
+fs::path TablesSourceDir() {
   const char* env = std::getenv("SG_SOURCE_DIR");
   return env && *env ? fs::path(env) : fs::path(SG_TEST_SOURCE_DIR);
 }
@@ -31,7 +31,7 @@ class ReportTablesTest : public ::testing::Test {
                                     testing::StandardFixtureRuns());
     Status s = LoadResults({dir_.path().string()}, &data_);
     ASSERT_TRUE(s.ok()) << s.ToString();
-    s = ReadReportedNumbers((SourceDir() / "paper" / "reported").string(),
+    s = ReadReportedNumbers((TablesSourceDir() / "paper" / "reported").string(),
                             &paper_);
     ASSERT_TRUE(s.ok()) << s.ToString();
   }

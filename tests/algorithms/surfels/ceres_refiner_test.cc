@@ -15,7 +15,7 @@ using ::testing::HasSubstr;
 
 // A generated box seen face-on on a table (datasets/synthetic), its
 // features, and the true partition: the visible patches numbered 1..K.
-struct BoxFixture {
+struct CeresBoxFixture {
   Frame frame;
   NormalImage normals;
   PointFeatures features;
@@ -23,7 +23,7 @@ struct BoxFixture {
   LabelImage truth;
   Label table = 0, front = 0;  // the table and the face that stands on it
 
-  BoxFixture() {
+  CeresBoxFixture() {
     options.refinement.method = RefinementMethod::kCeres;
     frame = synth::MakeBoxOnTable(synth::BoxView::kFaceOn);
     SG_CHECK(EstimateOrganizedNormals(frame, options.normals, &normals).ok());
@@ -108,7 +108,7 @@ class CeresRefinerRecovery : public ::testing::TestWithParam<int> {};
 // The boundary between the front face and the table misplaced by 5 rows,
 // into the table (+5) or into the face (-5), comes back to within 2 px.
 TEST_P(CeresRefinerRecovery, RecoversAMisplacedBoundaryWithinTwoPixels) {
-  const BoxFixture fx;
+  const CeresBoxFixture fx;
   const int rows = GetParam();
   const LabelImage misplaced = rows > 0 ? fx.Misplaced(fx.front, fx.table, rows)
                                         : fx.Misplaced(fx.table, fx.front, rows);
@@ -140,7 +140,7 @@ INSTANTIATE_TEST_SUITE_P(BothDirections, CeresRefinerRecovery, ::testing::Values
 // started from the whole boundary: both recover the boundary, and the
 // restricted sweeps examine no more points after round 1.
 TEST(CeresRefinerTest, RestrictedLaterRoundsRecoverTheBoundaryToo) {
-  BoxFixture fx;
+  CeresBoxFixture fx;
   const LabelImage misplaced = fx.Misplaced(fx.front, fx.table, 5);
   std::vector<std::size_t> examined[2];
   for (const bool restrict : {true, false}) {
@@ -164,7 +164,7 @@ TEST(CeresRefinerTest, RestrictedLaterRoundsRecoverTheBoundaryToo) {
 }
 
 TEST(CeresRefinerTest, FittedPlanesMatchTheGeneratorsPlanesWithinOneDegree) {
-  const BoxFixture fx;
+  const CeresBoxFixture fx;
   LabelImage labels = fx.Misplaced(fx.front, fx.table, 3);
   CeresRefiner refiner;
   RefinementSummary summary;
@@ -190,7 +190,7 @@ TEST(CeresRefinerTest, FittedPlanesMatchTheGeneratorsPlanesWithinOneDegree) {
 }
 
 TEST(CeresRefinerTest, ReportsFailedSolvesAndFreezesTheirSurfels) {
-  BoxFixture fx;
+  CeresBoxFixture fx;
   LabelImage labels = fx.Misplaced(fx.front, fx.table, 3);
   // A 3 x 3 surfel inside the table: too few points to fit.
   const Label tiny = static_cast<Label>(fx.truth.MaxLabel() + 1);
@@ -224,7 +224,7 @@ TEST(CeresRefinerTest, ReportsFailedSolvesAndFreezesTheirSurfels) {
 // are allowed: far below the sensor noise, few points fit another surface
 // and the misplaced boundary is not recovered (it is with the default, 3).
 TEST(CeresRefinerTest, APointMovesOnlyToASurfaceItFits) {
-  BoxFixture fx;
+  CeresBoxFixture fx;
   const LabelImage misplaced = fx.Misplaced(fx.front, fx.table, 4);
   fx.options.refinement.ceres.inlier_residual = 0.05f;
   LabelImage labels = misplaced;
@@ -236,7 +236,7 @@ TEST(CeresRefinerTest, APointMovesOnlyToASurfaceItFits) {
 }
 
 TEST(CeresRefinerTest, DeterministicAndStopsWhenNothingMoves) {
-  const BoxFixture fx;
+  const CeresBoxFixture fx;
   LabelImage a = fx.Misplaced(fx.table, fx.front, -4), b = a;
   RefinementSummary sa, sb;
   CeresRefiner ra, rb;
@@ -255,7 +255,7 @@ TEST(CeresRefinerTest, DeterministicAndStopsWhenNothingMoves) {
 }
 
 TEST(CeresRefinerTest, ObserverStopsAndBadInputIsRejected) {
-  BoxFixture fx;
+  CeresBoxFixture fx;
   LabelImage labels = fx.Misplaced(fx.front, fx.table, 4);
   CeresRefiner refiner;
   RefinementSummary summary;

@@ -24,7 +24,7 @@ constexpr std::uint64_t kSeed = 2014;
 const char* const kPresets[] = {"boxes",     "stacked", "occluded",
                                 "cylindric", "mixed",   "complex"};
 
-SynthDatasetOptions Options(SynthDatasetKind kind, int count) {
+SynthDatasetOptions RoundTripOptions(SynthDatasetKind kind, int count) {
   SynthDatasetOptions o;
   o.kind = kind;
   o.count = count;
@@ -42,7 +42,7 @@ void ExpectSameColors(const Frame& back, const Frame& expected) {
 // mOSD clouds are binary float32 with the label field: everything exact.
 TEST(DatasetRoundTripTest, OsdFramesReadBackUnchanged) {
   sg::testing::ScratchDir dir;
-  const SynthDatasetOptions o = Options(SynthDatasetKind::kOsd, 6);
+  const SynthDatasetOptions o = RoundTripOptions(SynthDatasetKind::kOsd, 6);
   ASSERT_TRUE(WriteSynthDataset(o, dir.path().string()).ok());
   std::unique_ptr<DatasetReader> reader;
   ASSERT_TRUE(OpenOsdDataset(dir.path().string(), {}, &reader).ok());
@@ -81,7 +81,7 @@ TEST(DatasetRoundTripTest, OsdFramesReadBackUnchanged) {
 // and rectangles with two decimals.
 TEST(DatasetRoundTripTest, CornellFramesReadBackWithTheDefaultModel) {
   sg::testing::ScratchDir dir;
-  const SynthDatasetOptions o = Options(SynthDatasetKind::kCornell, 2);
+  const SynthDatasetOptions o = RoundTripOptions(SynthDatasetKind::kCornell, 2);
   ASSERT_TRUE(WriteSynthDataset(o, dir.path().string()).ok());
   std::unique_ptr<DatasetReader> reader;
   ASSERT_TRUE(OpenCornellDataset(dir.path().string(), {}, &reader).ok());
@@ -137,7 +137,7 @@ TEST(DatasetRoundTripTest, CornellFramesReadBackWithTheDefaultModel) {
 // same pixel ray; boxes exact.
 TEST(DatasetRoundTripTest, WrgbdFramesReadBackWithinOneMillimetreStep) {
   sg::testing::ScratchDir dir;
-  const SynthDatasetOptions o = Options(SynthDatasetKind::kWrgbd, 2);
+  const SynthDatasetOptions o = RoundTripOptions(SynthDatasetKind::kWrgbd, 2);
   ASSERT_TRUE(WriteSynthDataset(o, dir.path().string()).ok());
   std::unique_ptr<DatasetReader> reader;
   ASSERT_TRUE(OpenWrgbdDataset(dir.path().string(), {}, &reader).ok());
