@@ -8,7 +8,7 @@
 # later run when tests are added or become much slower.
 set_tests_properties("PclBaselinesDataTest.OsdObjectPrecisionRecall" PROPERTIES COST 10)
 set_tests_properties("PclBaselinesDataTest.OsdVccsBoundaries" PROPERTIES COST 10)
-set_tests_properties("SuperpixelOsdTest.BaselinesAtTheSurfelsSegmentCount" PROPERTIES COST 32)
+set_tests_properties("SuperpixelOsdTest.BaselinesAtTheSurfelsSegmentCount" PROPERTIES COST 12)
 set_tests_properties("EveryMethod/ProcessHostileTest.CleanResultOrClearError/quickshift_large_2000x1500  # GetParam() = (\"quickshift\", \"large_2000x1500\")" PROPERTIES COST 20)
 set_tests_properties("RefinementAblationDataTest.NoneAnnealingCeresOnOsdLearn" PROPERTIES COST 17)
 set_tests_properties("OsdGroupingTest.RecoversObjectsFromProxySurfels" PROPERTIES COST 14)

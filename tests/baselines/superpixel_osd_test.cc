@@ -3,7 +3,8 @@
 // the Fig. 6 metrics (3D boundary recall, 3D under-segmentation error,
 // eval/). The numbers are printed (paper/method_notes.md, "Baselines");
 // asserted are only that each runs, meets its count and scores a sane
-// recall. Skips when the data are absent.
+// recall (quick shift on learn0 only: it is the slow one). Skips when the
+// data are absent.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,6 +80,11 @@ TEST(SuperpixelOsdTest, BaselinesAtTheSurfelsSegmentCount) {
       o.baselines.gbh.num_segments = n;
       for (const char* name : {"slic", "quickshift", "gbh"}) {
         if (std::string(name) == "quickshift" && n < 100) continue;  // tau too small
+        // Quick shift (VLFeat, 3-6 s a run on a 640x480 frame: 75 % of this
+        // test's time on three frames) on learn0 only, both channels,
+        // asserted like the others; slic and gbh on all three frames.
+        if (std::string(name) == "quickshift" && std::string(id) != "learn0")
+          continue;
         for (auto channels : {baselines::FeatureChannels::kLab,
                               baselines::FeatureChannels::kLabDepthNormals}) {
           o.baselines.slic.features.channels = channels;
