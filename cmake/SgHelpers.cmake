@@ -68,4 +68,10 @@ function(sg_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} sg_test_support
                         benchmark::benchmark sg_warnings)
+  # Unity batches as for the tests (the benchmarked code is in the
+  # libraries, compiled as before).
+  if(SG_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                          UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
