@@ -28,7 +28,7 @@ function(sg_add_library name)
   set_target_properties(sg_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-option(SG_UNITY_TESTS "Compile the test executables as unity batches" ON)
+option(SG_UNITY_TESTS "Compile the test and benchmark executables as unity batches" ON)
 
 # sg_add_test(<name> SOURCES ... LIBS ...)
 # One GoogleTest executable per test folder; every TEST becomes a ctest case.
