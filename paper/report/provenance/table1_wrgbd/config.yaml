@@ -17,6 +17,16 @@ datasets:
 methods:
   - name: surfelgrasp
     set: {run_grasping: false}
+  # Not in the paper (which does not say how normals are estimated): the
+  # normal window widened until the Kinect's axial noise at the pixel's
+  # depth gives normals of 0.04 rad noise (normals.target_noise_rad,
+  # method_notes "Far range: the noise-adaptive normal window"). At WRGBD's
+  # 1-1.5 m the metric 5 mm window is 2 px and the comparator shatters the
+  # objects. 0.04 chosen on 24 generated WRGBD-like frames (seed 2); neutral
+  # on osd-learn.
+  - name: surfelgrasp
+    label: surfelgrasp-noise-window
+    set: {run_grasping: false, normals.target_noise_rad: 0.04}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc

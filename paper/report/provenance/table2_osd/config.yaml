@@ -31,11 +31,13 @@ methods:
   # (grouping.coplanarity.occluded_parts, method_notes "Sec. 3.2 Grouping",
   # sessions 4-5), plus tangent planes for curved surfels in the convexity
   # test (grouping.convexity.tangent_planes: pieces of a bowl's or pot's
-  # inside join, session 6). Parameters chosen on osd-learn, the only OSD
-  # split here.
+  # inside join, session 6), plus container rims (grouping.container.enabled:
+  # the inside of a bowl, pot or cup joins its outer wall through the rim
+  # the outer wall traces in front of it, session 7). Parameters chosen on
+  # osd-learn, the only OSD split here.
   - name: surfelgrasp
     label: surfelgrasp-variant
-    set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true, grouping.convexity.tangent_planes: true}
+    set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true, grouping.convexity.tangent_planes: true, grouping.container.enabled: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc
