@@ -53,6 +53,8 @@ Status SurfelGraspPipeline::Run(const Frame& frame,
   SG_RETURN_IF_ERROR(
       segmenter.Segment(frame, &seg, keep_features ? &features : nullptr));
   result->refinement = segmenter.last_refinement();
+  result->normals_axial_noise_per_m = segmenter.last_axial_noise_per_m();
+  result->depth_noise = segmenter.last_noise_estimate();
   // GroupSurfels appends its diagnostics to the surfel stage's message.
   SG_RETURN_IF_ERROR(GroupSurfels(frame, options.grouping, &seg));
   result->timings = seg.timings;

@@ -6,6 +6,7 @@
 // Frame in, SegmentationResult + grasps out, every stage timed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,12 @@ struct PipelineResult {
   // The surfel refinement: cost after each iteration / round, termination
   // and diagnostics (e.g. failed surface fits of the Ceres refiner).
   RefinementSummary refinement;
+  // The noise-adaptive normal window (normals.target_noise_rad): the axial
+  // noise coefficient it used (1/m; 0 when the window is off) and, with
+  // normals.estimate_axial_noise, the frame's estimate (ok = false: it fell
+  // back to normals.axial_noise_per_m).
+  float normals_axial_noise_per_m = 0.0f;
+  std::optional<DepthNoiseEstimate> depth_noise;
 
   double total_ms() const { return TotalMs(timings); }
   double total_cpu_ms() const { return TotalCpuMs(timings); }

@@ -85,6 +85,8 @@ void LoadAndRun(const ExperimentConfig& c, const ResolvedDataset& d,
   for (const StageTiming& t : result->timings) {
     r->stages_ms.emplace_back(t.stage, t.ms);
   }
+  // normals.estimate_axial_noise: the frame's coefficient (or why none).
+  if (result->depth_noise) r->notes.push_back(result->depth_noise->message);
   t0 = NowMs();
   EvaluateFrame(*frame, *result, c, d.spec.level, r);
   r->eval_ms = NowMs() - t0;

@@ -95,6 +95,8 @@ void AddSurfelFields(std::vector<OptionField>* t) {
   t->push_back(Num("normals.axial_noise_per_m",
                    SG_METHOD_OPT(surfels.normals.axial_noise_per_m), 1e-6f,
                    1.0f));
+  t->push_back(Bool("normals.estimate_axial_noise",
+                    SG_METHOD_OPT(surfels.normals.estimate_axial_noise)));
   t->push_back(Num("normals.max_depth_change_factor",
                    SG_METHOD_OPT(surfels.normals.max_depth_change_factor),
                    1e-5f, 10.0f));

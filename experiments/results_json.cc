@@ -82,6 +82,24 @@ std::string RefinementJson(const RefinementSummary& r) {
   return o.str();
 }
 
+// The noise-adaptive normal window's coefficient and where it came from:
+// "option" (normals.axial_noise_per_m), "estimate" (this frame's), or
+// "fallback" (estimate asked for but not possible: the option's value).
+std::string NormalsNoiseJson(const PipelineResult& r) {
+  const auto& e = r.depth_noise;
+  std::ostringstream o;
+  o << "{\"axial_noise_per_m\": " << JsonNumber(r.normals_axial_noise_per_m, 9)
+    << ", \"source\": " << JsonString(!e ? "option" : (e->ok ? "estimate" : "fallback"));
+  if (e) {
+    o << ", \"estimate_per_m\": " << JsonNumber(e->axial_noise_per_m, 9)
+      << ", \"samples\": " << e->samples << ", \"candidates\": " << e->candidates
+      << ", \"zero_fraction\": " << JsonNumber(e->zero_fraction, 4)
+      << ", \"message\": " << JsonString(e->message);
+  }
+  o << "}";
+  return o.str();
+}
+
 }  // namespace
 
 std::string JsonString(const std::string& s) {
@@ -170,6 +188,10 @@ std::string ReportJson(const RunInfo& info, const PipelineResult& result) {
   o << "  \"grasp_message\": " << JsonString(result.grasp_message) << ",\n";
   o << "  \"summary\": " << JsonString(result.Summary()) << ",\n";
   o << "  \"refinement\": " << RefinementJson(result.refinement) << ",\n";
+  // Only with the noise window on: the default report is unchanged.
+  if (result.normals_axial_noise_per_m > 0 || result.depth_noise) {
+    o << "  \"normals_noise\": " << NormalsNoiseJson(result) << ",\n";
+  }
   o << "  \"options\": " << ResolvedOptionsJson(info.options, info.method, 2) << "\n";
   o << "}\n";
   return o.str();

@@ -30,6 +30,8 @@ bool NormalOptions::IsValid(std::string* why) const {
     return fail("normals.target_noise_rad must be in [0, 1] (0: off)");
   if (!(axial_noise_per_m > 0 && axial_noise_per_m <= 1))
     return fail("normals.axial_noise_per_m must be in (0, 1]");
+  if (estimate_axial_noise && !(target_noise_rad > 0))
+    return fail("normals.estimate_axial_noise needs normals.target_noise_rad > 0");
   if (!(max_depth_change_factor > 0))
     return fail("normals.max_depth_change_factor must be > 0");
   if (!(min_valid_fraction > 0 && min_valid_fraction <= 1))
@@ -124,8 +126,25 @@ Status EstimateOrganizedNormals(const Frame& frame, const NormalOptions& options
   // Every pixel is written below (NaN where there is no normal).
   out->normals.resize(n);
   out->curvature.resize(n);
+  out->axial_noise_per_m = options.target_noise_rad > 0 ? options.axial_noise_per_m : 0.0f;
+  out->noise_estimate.reset();
+  NormalOptions used = options;
+  if (options.estimate_axial_noise) {
+    // Only with the noise window on (IsValid), so the default path neither
+    // measures nor changes anything.
+    DepthNoiseOptions noise;
+    noise.max_depth_change_factor = options.max_depth_change_factor;
+    DepthNoiseEstimate& e = out->noise_estimate.emplace();
+    SG_RETURN_IF_ERROR(EstimateDepthNoise(frame, noise, &e));
+    if (e.ok) {
+      used.axial_noise_per_m = static_cast<float>(e.axial_noise_per_m);
+      out->axial_noise_per_m = used.axial_noise_per_m;
+    } else {
+      e.message += "; normals use normals.axial_noise_per_m instead";
+    }
+  }
   normals_detail::NearEdgeFill fill(frame, options.max_depth_change_factor, out);
-  normals_detail::EstimateRowNormals(frame, options, out, &fill);
+  normals_detail::EstimateRowNormals(frame, used, out, &fill);
   fill.Finish(options.max_half_window_px + 1);
   return Status::Ok();
 }

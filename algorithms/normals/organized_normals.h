@@ -11,6 +11,7 @@
 // when its point is invalid or its neighbourhood has too few valid points.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 
 #include "algorithms/core/frame.h"
 #include "algorithms/core/status.h"
+#include "algorithms/normals/depth_noise_estimate.h"
 
 namespace sg {
 
@@ -43,6 +45,12 @@ struct NormalOptions {
   // Kinect v1 axial noise: sigma_z = axial_noise_per_m * z^2 (1/m;
   // Khoshelham & Elberink 2012). Only read when target_noise_rad > 0.
   float axial_noise_per_m = 1.425e-3f;
+  // Measure the coefficient on each frame instead (EstimateDepthNoise:
+  // second differences of 1/z; paper/method_notes.md "Session 8: per-frame
+  // depth noise"), falling back to axial_noise_per_m when the frame has too
+  // few clean pixel triplets. Only with target_noise_rad > 0 (IsValid
+  // rejects it otherwise: it would do nothing). Off by default.
+  bool estimate_axial_noise = false;
   // Two 4-neighbours whose depths differ by more than
   // max_depth_change_factor * z form a depth discontinuity (unitless, like
   // PCL's IntegralImageNormalEstimation::setMaxDepthChangeFactor).
@@ -60,6 +68,12 @@ struct NormalImage {
   int height = 0;
   std::vector<Eigen::Vector3f> normals;  // unit, towards camera; NaN invalid
   std::vector<float> curvature;  // lambda_min / trace of the covariance; NaN invalid
+  // The coefficient c (1/m) the noise-adaptive window used for this frame:
+  // 0 when the window is off (target_noise_rad = 0); the option's
+  // axial_noise_per_m, or with estimate_axial_noise the per-frame estimate
+  // (or the option's value when noise_estimate->ok is false).
+  float axial_noise_per_m = 0.0f;
+  std::optional<DepthNoiseEstimate> noise_estimate;  // with estimate_axial_noise
 
   bool IsValid(std::size_t i) const { return std::isfinite(normals[i].x()); }
   std::size_t CountValid() const;

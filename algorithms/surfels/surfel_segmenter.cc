@@ -109,6 +109,19 @@ Status SurfelSegmenter::Segment(const Frame& frame, SegmentationResult* result,
                 out.refinement.termination.c_str(),
                 out.refinement.diagnostics.empty() ? "" : "; see refinement diagnostics");
   result->message = message;
+  // The noise window's coefficient (only when the window is on, so the
+  // default message is unchanged).
+  if (out.normals.axial_noise_per_m > 0 || out.normals.noise_estimate) {
+    const auto& e = out.normals.noise_estimate;
+    std::snprintf(message, sizeof(message), "; normals: noise window with axial noise %.3e /m (%s)",
+                  out.normals.axial_noise_per_m,
+                  !e ? "normals.axial_noise_per_m"
+                     : (e->ok ? "estimated on this frame"
+                              : "no estimate on this frame: normals.axial_noise_per_m"));
+    result->message += message;
+  }
+  last_axial_noise_per_m_ = out.normals.axial_noise_per_m;
+  last_noise_estimate_ = std::move(out.normals.noise_estimate);
   last_refinement_ = std::move(out.refinement);
   if (features != nullptr) *features = std::move(out.features);
   return Status::Ok();

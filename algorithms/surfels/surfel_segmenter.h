@@ -6,6 +6,7 @@
 // "surfel_records"); object_labels stay empty (Sec. 3.2 is another stage).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,18 @@ class SurfelSegmenter : public Segmenter {
   // The refinement of the last successful Segment() (cost per iteration or
   // round, termination, diagnostics).
   const RefinementSummary& last_refinement() const { return last_refinement_; }
+  // The noise-adaptive normal window of the last successful Segment():
+  // NormalImage::axial_noise_per_m (0: window off) and noise_estimate.
+  float last_axial_noise_per_m() const { return last_axial_noise_per_m_; }
+  const std::optional<DepthNoiseEstimate>& last_noise_estimate() const {
+    return last_noise_estimate_;
+  }
 
  private:
   SurfelOptions options_;
   RefinementSummary last_refinement_;
+  float last_axial_noise_per_m_ = 0.0f;
+  std::optional<DepthNoiseEstimate> last_noise_estimate_;
 };
 
 }  // namespace sg

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "algorithms/core/frame.h"
+#include "algorithms/normals/depth_noise_estimate.h"
 #include "datasets/cornell.h"
 #include "datasets/frame_loader.h"
 #include "datasets/pcd_header.h"
@@ -63,6 +64,19 @@ void PrintFrame(const Frame& frame, std::ostream& out) {
   } else {
     out << "labels: none\n";
   }
+  // The per-frame axial noise estimate (normals.estimate_axial_noise), with
+  // its 0.25 m depth bins: whether sigma_z = c z^2 fits this sensor.
+  if (frame.width < 3 || frame.height < 3) return;
+  DepthNoiseOptions options;
+  options.bin_width_m = 0.25f;
+  DepthNoiseEstimate noise;
+  if (!EstimateDepthNoise(frame, options, &noise).ok()) return;
+  out << noise.message << "\n";
+  for (const DepthNoiseBin& bin : noise.bins) {
+    out << "  depth " << Fixed(bin.z_min_m, 2) << " .. " << Fixed(bin.z_max_m, 2)
+        << " m: c = " << Fixed(bin.axial_noise_per_m * 1e3, 3) << "e-3 /m ("
+        << bin.samples << " samples)\n";
+  }
 }
 
 }  // namespace
@@ -89,7 +103,8 @@ void AddInfoCommand(CLI::App* app, int* exit_code) {
   CLI::App* cmd = app->add_subcommand(
       "info",
       "Print width, height, organized or not, fields, encoding, valid-point "
-      "ratio and depth range of INPUT (an organized or unorganized .pcd, or "
+      "ratio, depth range and axial depth noise (c of sigma_z = c z^2, per "
+      "0.25 m of depth) of INPUT (an organized or unorganized .pcd, or "
       "NAME_depth.png/.tiff with NAME_rgb.png beside it).");
   auto input = std::make_shared<std::string>();
   cmd->add_option("INPUT", *input, "frame file to describe")->required();

@@ -15,6 +15,7 @@ sg_add_benchmark(surfelgrasp_benchmark
     grasping_benchmark.cc
     pipeline_benchmark.cc
     pcl_peer_benchmark.cc
+    depth_noise_benchmark.cc
   LIBS sg::algorithms sg::datasets ${PCL_LIBRARIES})
 # PCL's headers for the peer (pcl_peer_benchmark.cc).
 target_include_directories(surfelgrasp_benchmark SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -26,6 +26,8 @@ TEST(OptionSetTest, SetsEachTypeOfField) {
   EXPECT_FLOAT_EQ(o.normals().target_noise_rad, 0.04f);
   ASSERT_TRUE(SetOption("normals.axial_noise_per_m", "2e-3", &run).ok());
   EXPECT_FLOAT_EQ(o.normals().axial_noise_per_m, 0.002f);
+  ASSERT_TRUE(SetOption("normals.estimate_axial_noise", "true", &run).ok());
+  EXPECT_TRUE(o.normals().estimate_axial_noise);
   ASSERT_TRUE(SetOption("refinement", "none", &run).ok());
   EXPECT_EQ(o.refinement().method, RefinementMethod::kNone);
   ASSERT_TRUE(SetOption("refinement.method", "annealing", &run).ok());
@@ -138,6 +140,7 @@ TEST(OptionSetTest, BadValuesAndRangesNameTheKey) {
       {"refinement.cooling", "1.5", "out of range [0, 1]"},
       {"normals.target_noise_rad", "-0.01", "out of range [0, 1]"},
       {"normals.axial_noise_per_m", "0", "out of range"},
+      {"normals.estimate_axial_noise", "1.4e-3", "is not a bool"},
       {"refinement.seed", "-1", "is not a valid uint"},
       {"grouping.use_coplanarity", "yes", "is not a bool"},
       {"refinement", "simplex", "is not one of none|annealing|ceres"},

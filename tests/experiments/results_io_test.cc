@@ -110,6 +110,30 @@ TEST(ResultsIoTest, WritesAllFiveFilesAtomically) {
   EXPECT_EQ(ReadAll(dir.File("grasps.json")), first);
 }
 
+// normals.estimate_axial_noise: report.json records the coefficient the
+// noise window used and its source; without the window there is no entry.
+TEST(ResultsIoTest, ReportRecordsTheNoiseWindowCoefficient) {
+  const RunInfo info{"surfelgrasp", "in.pcd", "f", RunOptions{}};
+  PipelineResult result;
+  EXPECT_THAT(ReportJson(info, result), ::testing::Not(HasSubstr("normals_noise")));
+  result.normals_axial_noise_per_m = 1.425e-3f;
+  YAML::Node report = YAML::Load(ReportJson(info, result));
+  EXPECT_EQ(report["normals_noise"]["source"].as<std::string>(), "option");
+  EXPECT_NEAR(report["normals_noise"]["axial_noise_per_m"].as<double>(), 1.425e-3, 1e-9);
+  DepthNoiseEstimate& e = result.depth_noise.emplace();
+  e.ok = true, e.axial_noise_per_m = 0.61e-3, e.samples = 250000, e.candidates = 251000;
+  e.message = "depth noise: axial noise 6.100e-04 /m";
+  result.normals_axial_noise_per_m = 0.61e-3f;
+  report = YAML::Load(ReportJson(info, result));
+  EXPECT_EQ(report["normals_noise"]["source"].as<std::string>(), "estimate");
+  EXPECT_NEAR(report["normals_noise"]["estimate_per_m"].as<double>(), 0.61e-3, 1e-9);
+  EXPECT_EQ(report["normals_noise"]["samples"].as<std::size_t>(), 250000u);
+  EXPECT_EQ(report["normals_noise"]["message"].as<std::string>(), e.message);
+  e.ok = false;
+  EXPECT_EQ(YAML::Load(ReportJson(info, result))["normals_noise"]["source"].as<std::string>(),
+            "fallback");
+}
+
 TEST(ResultsIoTest, UnwritableTargetsFailNamingThePath) {
   testing::ScratchDir dir;
   const std::string missing = dir.File("no/such/dir/grasps.json");

@@ -33,6 +33,7 @@ TEST(InfoCommandTest, DescribesAnOrganizedPcd) {
                         " (ratio 0.8575)"));
   EXPECT_THAT(r.out, HasSubstr("depth range: 1.000 .. 1.097 m"));
   EXPECT_THAT(r.out, HasSubstr("labels: 4 segments"));
+  EXPECT_THAT(r.out, HasSubstr("depth noise: "));
 }
 
 TEST(InfoCommandTest, ReportsUnorganizedCloudsAndExitsZero) {
