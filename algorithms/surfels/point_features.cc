@@ -1,7 +1,9 @@
 #include "algorithms/surfels/point_features.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -55,12 +57,12 @@ SG_SIMD_CLONES void AccumulateOtherRow(
 // a1[u], a2[u] = the angles of the pairs (u, u + 1), (u, u + 2); pairs
 // reaching into the zero-weight pad columns right of the row (SoaRing) are
 // +0, so a1[w - 1], a2[w - 2], a2[w - 1] = +0.
-SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
+SG_SIMD_CLONES void SameRowAnglesRadius2(int u_begin, int u_end, const float* __restrict nx,
                                          const float* __restrict ny,
                                          const float* __restrict nz,
                                          const float* __restrict weight, float* __restrict a1,
                                          float* __restrict a2) {
-  for (int u = 0; u < w; ++u) {
+  for (int u = u_begin; u < u_end; ++u) {
     const float d1 = nx[u] * nx[u + 1] + ny[u] * ny[u + 1] + nz[u] * nz[u + 1];
     a1[u] = FastAcos(d1) * (weight[u] * weight[u + 1]);
     const float d2 = nx[u] * nx[u + 2] + ny[u] * ny[u + 2] + nz[u] * nz[u + 2];
@@ -72,9 +74,9 @@ SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
 // the order of AccumulateSameRow's loops for du = 1 then 2 (i side, j side);
 // a1, a2 have zero pads left of the row, and +0 terms leave the sums' bits
 // unchanged (the sums are >= +0).
-SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
+SG_SIMD_CLONES void AddSameRowAngles(int x_begin, int x_end, const float* __restrict a1,
                                      const float* __restrict a2, float* __restrict sum) {
-  for (int x = 0; x < w; ++x) {
+  for (int x = x_begin; x < x_end; ++x) {
     float s = sum[x];
     s += a1[x];
     s += a1[x - 1];
@@ -93,11 +95,11 @@ SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
 // +0, which leaves every sum's bits unchanged (the sums are >= +0), so each
 // sum gets the same value as from the single-offset calls, which skip them.
 SG_SIMD_CLONES void AnglesOtherRowRadius2(
-    int w, const float* __restrict nxi, const float* __restrict nyi,
+    int u_begin, int u_end, const float* __restrict nxi, const float* __restrict nyi,
     const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
     const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
     float* __restrict sum_i, int stride, float* __restrict angle) {
-  for (int u = 0; u < w; ++u) {
+  for (int u = u_begin; u < u_end; ++u) {
     const float xi = nxi[u], yi = nyi[u], zi = nzi[u], vi = wi[u];
     float s = sum_i[u];
     for (int k = 0; k < 5; ++k) {
@@ -115,9 +117,9 @@ SG_SIMD_CLONES void AnglesOtherRowRadius2(
 // (x - du, x) for du = -2 .. 2 in that order (the order of the single-offset
 // calls). The angle rows have two zero columns on either side (pairs whose
 // i side is outside the row), adding +0 as above.
-SG_SIMD_CLONES void AddOtherRowAngles(int w, const float* __restrict angle, int stride,
-                                      float* __restrict sum_j) {
-  for (int x = 0; x < w; ++x) {
+SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end, const float* __restrict angle,
+                                      int stride, float* __restrict sum_j) {
+  for (int x = x_begin; x < x_end; ++x) {
     float s = sum_j[x];
     for (int k = 0; k < 5; ++k) s += angle[k * stride + x - (k - 2)];
     sum_j[x] = s;
@@ -207,10 +209,49 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
   }
 }
 
+// Pixel ranges [begin, end) of a row that hold all of its valid pixels.
+struct PixelRange {
+  int begin, end;
+};
+
+// First u in [u, w) with valid[u] == want (w if none), 8 bytes at a time
+// (valid bytes are 0 or 1; rows are mostly long runs of either).
+inline int FindValidity(const std::uint8_t* valid, int u, int w, bool want) {
+  constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
+  for (; u + 8 <= w; u += 8) {
+    std::uint64_t bytes;
+    std::memcpy(&bytes, valid + u, 8);
+    const std::uint64_t hit = (want ? bytes : ~bytes) & kLowBits;
+    if (hit != 0) return u + std::countr_zero(hit) / 8;
+  }
+  while (u < w && (valid[u] != 0) != want) ++u;
+  return u;
+}
+
+// The valid runs of a row, runs less than kMergeGap pixels apart merged
+// (a kernel call per short run would cost more than the invalid pixels it
+// skips). The per-pixel kernels run over these ranges only: the frames
+// have 12-44 % invalid pixels (no depth), in a few long runs per row, and
+// every output of an invalid pixel is a constant (NaN, or a zero angle).
+constexpr int kMergeGap = 16;
+void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
+  ranges->clear();
+  for (int u = FindValidity(valid, 0, w, true); u < w;) {
+    const int end = FindValidity(valid, u, w, false);
+    if (!ranges->empty() && u - ranges->back().end < kMergeGap) {
+      ranges->back().end = end;
+    } else {
+      ranges->push_back({u, end});
+    }
+    u = FindValidity(valid, end, w, true);
+  }
+}
+
 // Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
 // v - radius - 1 .. v + radius that Eq. 3's row v needs, in a ring of
 // 2 radius + 2 rows (per thread, reused across frames): a frame-sized SoA
-// copy was 4.9 MB written and read back per 640x480 frame.
+// copy was 4.9 MB written and read back per 640x480 frame. With each row's
+// valid ranges.
 class SoaRing {
  public:
   // Each row of each array has kPad zero columns (normal 0, weight 0) on
@@ -218,29 +259,67 @@ class SoaRing {
   static constexpr int kPad = 2;
   SoaRing(int w, int radius) : stride_(w + 2 * kPad), rows_(2 * radius + 2) {
     thread_local std::vector<float> buffer;
+    thread_local std::vector<std::vector<PixelRange>> range_buffer;
     buffer.assign(4 * static_cast<std::size_t>(rows_) * stride_, 0.0f);
+    if (range_buffer.size() < static_cast<std::size_t>(rows_)) range_buffer.resize(rows_);
     data_ = buffer.data() + kPad;
+    ranges_ = range_buffer.data();
   }
   float* nx(int v) { return Row(v); }
   float* ny(int v) { return Row(v) + stride_; }
   float* nz(int v) { return Row(v) + 2 * stride_; }
   float* weight(int v) { return Row(v) + 3 * stride_; }
+  std::vector<PixelRange>& ranges(int v) { return ranges_[v % rows_]; }
 
  private:
   float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * stride_; }
   int stride_, rows_;
   float* data_;
+  std::vector<PixelRange>* ranges_;
 };
 
-// Row v's gamma (Eq. 4), validity, Lab and SoA normals (into the ring).
+// Row v's gamma (Eq. 4), validity, valid ranges, Lab and SoA normals (into
+// the ring). Lab only over the valid ranges (NaN elsewhere, as RgbToLab
+// gives invalid pixels).
 void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* soa,
                 PointFeatures* out) {
   const int w = frame.width;
   const std::size_t i0 = static_cast<std::size_t>(v) * w;
+  std::uint8_t* valid = out->valid.data() + i0;
   SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0, soa->nx(v),
-                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0,
-                     out->valid.data() + i0);
-  RgbToLab(w, frame.colors.data() + i0, out->valid.data() + i0, out->lab.data()[i0].data());
+                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0, valid);
+  std::vector<PixelRange>& ranges = soa->ranges(v);
+  ValidRanges(w, valid, &ranges);
+  float* lab = out->lab.data()[i0].data();
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    std::fill(lab + 3 * done, lab + 3 * r.begin, kNaN);
+    RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin, valid + r.begin,
+             lab + 3 * r.begin);
+    done = r.end;
+  }
+  std::fill(lab + 3 * done, lab + 3 * w, kNaN);
+}
+
+// The radius-2 kernels compute the angles of the pairs whose row-v pixel is
+// in a valid range only; a pair with an invalid row-v pixel is +0. The sums
+// of pixel x read the angles of row-v pixels x - 2 .. x + 2 and are updated
+// for x within 2 pixels of a range only (further away every term is +0, and
+// adding +0 leaves a sum's bits unchanged): so the angle rows must hold
+// zeros in the kMargin columns either side of each range, where an earlier
+// row's ranges may have left angles. Ranges are kMergeGap >= 2 kMargin
+// apart, so the widened ranges of the sums do not overlap.
+constexpr int kMargin = 4;
+static_assert(kMergeGap >= 2 * kMargin);
+void ZeroRangeMargins(int w, const std::vector<PixelRange>& ranges, float* angle,
+                      std::size_t stride, int rows) {
+  for (int k = 0; k < rows; ++k) {
+    float* row = angle + k * stride;
+    for (const PixelRange& r : ranges) {
+      std::fill(row + std::max(0, r.begin - kMargin), row + r.begin, 0.0f);
+      std::fill(row + r.end, row + std::min(w, r.end + kMargin), 0.0f);
+    }
+  }
 }
 
 // Eq. 3's per-pixel angle sums of rows v .. v + radius, in a ring.
@@ -260,10 +339,15 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
   // ComputeRows): rows 0 .. 4 for the other-row blocks, 5 and 6 same-row.
   const std::size_t stride = static_cast<std::size_t>(w) + 4;
   float* padded = angle + w + 2;
+  const std::vector<PixelRange>& ranges = soa->ranges(v);
   if (radius == 2) {
+    // Over the valid ranges only (ZeroRangeMargins).
+    ZeroRangeMargins(w, ranges, padded, stride, 7);
     float *a1 = padded + 5 * stride, *a2 = padded + 6 * stride;
-    SameRowAnglesRadius2(w, nx, ny, nz, wi, a1, a2);
-    AddSameRowAngles(w, a1, a2, sum_i);
+    for (const PixelRange& r : ranges) {
+      SameRowAnglesRadius2(r.begin, r.end, nx, ny, nz, wi, a1, a2);
+      AddSameRowAngles(r.begin, std::min(w, r.end + 2), a1, a2, sum_i);
+    }
   } else {
     for (int du = 1; du <= radius; ++du) {
       AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
@@ -275,8 +359,12 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
     const float* wj = soa->weight(v + dv);
     if (radius == 2) {
       // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
-      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, padded);
-      AddOtherRowAngles(w, padded, w + 4, sum_j);
+      for (const PixelRange& r : ranges) {
+        AnglesOtherRowRadius2(r.begin, r.end, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4,
+                              padded);
+        AddOtherRowAngles(std::max(0, r.begin - 2), std::min(w, r.end + 2), padded, w + 4,
+                          sum_j);
+      }
       continue;
     }
     for (int du = -radius; du <= radius; ++du) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -161,6 +162,48 @@ TEST(PointFeaturesTest, BetaEqualsAPlainEq3OnRealAndGeneratedFrames) {
   Frame frame;
   ASSERT_TRUE(ReadPcd((data / "osd-learn" / "learn0.pcd").string(), &frame).ok());
   ExpectBetaAsPlainEq3(frame, "learn0", 4);
+}
+
+// The kernels run over each row's valid ranges only (runs closer than 16
+// pixels merged): holes of every width around that, at the row ends and
+// single valid pixels between them, must not change beta (a skipped pair
+// would move it by ~angle / 24) nor the Lab of any valid pixel (bit for bit
+// the unmasked conversion), and leave invalid pixels NaN.
+TEST(PointFeaturesTest, HolesOfEveryWidthKeepBetaAndLab) {
+  Frame frame = synth::MakeSmallBoxOnBox(testing::NoisyKinectCentre(5));
+  const int w = frame.width, h = frame.height;
+  for (int v = 0; v < h; ++v) {
+    int u = (v % 3 == 0) ? 0 : v % 7;  // some rows start with a hole
+    for (int hole = 1; u < w; ++hole) {
+      const int width = 1 + (hole * 5 + v) % 21;  // 1 .. 21 pixels
+      for (int k = 0; k < width && u + k < w; ++k) {
+        frame.points[static_cast<std::size_t>(v) * w + u + k].setConstant(
+            std::numeric_limits<float>::quiet_NaN());
+      }
+      u += width + 1 + (hole * 3 + v) % 19;  // valid runs of 1 .. 19 pixels
+    }
+  }
+  ExpectBetaAsPlainEq3(frame, "holes", 1);
+  NormalImage normals;
+  PointFeatures f;
+  ASSERT_TRUE(EstimateOrganizedNormals(frame, SurfelOptions().normals, &normals).ok());
+  ASSERT_TRUE(ComputePointFeatures(frame, normals, SurfelOptions().sigma_px, &f).ok());
+  std::vector<Eigen::Vector3f> all;
+  ComputeLab(frame, &all);
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (!f.valid[i]) {
+      ASSERT_TRUE(std::isnan(f.lab[i].x()) && std::isnan(f.lab[i].z())) << i;
+      continue;
+    }
+    ++valid;
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(f.lab[i][c]), std::bit_cast<std::uint32_t>(all[i][c]))
+          << i;
+    }
+  }
+  EXPECT_GT(valid, frame.size() / 4);
+  EXPECT_LT(valid, frame.size() * 3 / 4);
 }
 
 }  // namespace
