@@ -214,36 +214,34 @@ struct PixelRange {
   int begin, end;
 };
 
-// First u in [u, w) with valid[u] == want (w if none), 8 bytes at a time
-// (valid bytes are 0 or 1; rows are mostly long runs of either).
-inline int FindValidity(const std::uint8_t* valid, int u, int w, bool want) {
-  constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
-  for (; u + 8 <= w; u += 8) {
-    std::uint64_t bytes;
-    std::memcpy(&bytes, valid + u, 8);
-    const std::uint64_t hit = (want ? bytes : ~bytes) & kLowBits;
-    if (hit != 0) return u + std::countr_zero(hit) / 8;
-  }
-  while (u < w && (valid[u] != 0) != want) ++u;
-  return u;
+// Whether any of valid[u .. u + kBlock - 1] (clipped to w) is set.
+constexpr int kBlock = 16;
+inline bool AnyValid(const std::uint8_t* valid, int u, int w) {
+  if (u + kBlock > w) return std::any_of(valid + u, valid + w, [](std::uint8_t x) { return x != 0; });
+  std::uint64_t lo, hi;
+  std::memcpy(&lo, valid + u, 8);
+  std::memcpy(&hi, valid + u + 8, 8);
+  return (lo | hi) != 0;
 }
 
-// The valid runs of a row, runs less than kMergeGap pixels apart merged
-// (a kernel call per short run would cost more than the invalid pixels it
-// skips). The per-pixel kernels run over these ranges only: the frames
-// have 12-44 % invalid pixels (no depth), in a few long runs per row, and
-// every output of an invalid pixel is a constant (NaN, or a zero angle).
-constexpr int kMergeGap = 16;
+// The runs of blocks of kBlock pixels that hold a valid pixel, as pixel
+// ranges (the last one clipped to w): the per-pixel kernels run over these
+// only. The frames have 12-44 % invalid pixels (no depth), in a few long
+// runs per row, and every output of an invalid pixel is a constant (NaN,
+// or a zero angle). Whole blocks, so that the kernels' vector loops (8 or
+// 16 lanes) have no remainder iterations but at the row end.
+constexpr int kMergeGap = kBlock;  // ranges are at least this far apart
 void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
   ranges->clear();
-  for (int u = FindValidity(valid, 0, w, true); u < w;) {
-    const int end = FindValidity(valid, u, w, false);
-    if (!ranges->empty() && u - ranges->back().end < kMergeGap) {
-      ranges->back().end = end;
-    } else {
-      ranges->push_back({u, end});
+  bool open = false;
+  for (int u = 0; u < w; u += kBlock) {
+    const bool any = AnyValid(valid, u, w);
+    if (any && open) {
+      ranges->back().end = std::min(w, u + kBlock);
+    } else if (any) {
+      ranges->push_back({u, std::min(w, u + kBlock)});
     }
-    u = FindValidity(valid, end, w, true);
+    open = any;
   }
 }
 
