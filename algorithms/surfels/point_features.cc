@@ -187,6 +187,14 @@ SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restric
   }
 }
 
+// x where keep is all ones, +0 (bits 0) or `other` where it is 0: a select
+// on the bits. GCC 12 turned the float selects of SoaNormalsAndGamma into
+// masked stores, each behind a test-and-branch on the mask, in the AVX2
+// clone (callgrind: 20.8 -> 15.4 instructions per pixel with bit selects).
+inline float KeepOr(float x, std::uint32_t keep, std::uint32_t other_bits = 0) {
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(x) & keep) | (other_bits & ~keep));
+}
+
 // Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
 // free so it vectorises: the atan2 form of Eq. 4 equals acos of the cosine
 // for unit vectors.
@@ -195,16 +203,18 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
     const Eigen::Vector3f* __restrict normals, float* __restrict nx, float* __restrict ny,
     float* __restrict nz, float* __restrict weight, float* __restrict gamma,
     std::uint8_t* __restrict valid) {
+  constexpr std::uint32_t kNaNBits = std::bit_cast<std::uint32_t>(kNaN);
   for (std::size_t i = 0; i < n; ++i) {
     const float px = points[i].x(), py = points[i].y(), pz = points[i].z();
     const float qx = normals[i].x(), qy = normals[i].y(), qz = normals[i].z();
-    const bool ok = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) &&
+    const bool ok = std::isfinite(px) & std::isfinite(py) & std::isfinite(pz) &
                     std::isfinite(qx);
+    const std::uint32_t keep = 0u - static_cast<std::uint32_t>(ok);
     const float cosine = (qx * px + (qy * py + qz * pz)) /
                          std::sqrt(px * px + (py * py + pz * pz));  // as Eigen's dot, norm;
-    gamma[i] = ok ? FastAcos(cosine) : kNaN;
-    nx[i] = ok ? qx : 0.0f, ny[i] = ok ? qy : 0.0f, nz[i] = ok ? qz : 0.0f;
-    weight[i] = ok ? 1.0f : 0.0f;
+    gamma[i] = KeepOr(FastAcos(cosine), keep, kNaNBits);
+    nx[i] = KeepOr(qx, keep), ny[i] = KeepOr(qy, keep), nz[i] = KeepOr(qz, keep);
+    weight[i] = KeepOr(1.0f, keep);
     valid[i] = ok;
   }
 }
