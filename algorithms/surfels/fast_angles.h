@@ -19,8 +19,10 @@ inline float FastAcos(float x) {
   const float r =
       __builtin_sqrtf(1.0f - ax) *
       (1.5707288f + ax * (-0.2121144f + ax * (0.0742610f - 0.0187293f * ax)));
-  const float negative = static_cast<float>(x < 0.0f);
-  return r + negative * (std::numbers::pi_v<float> - 2.0f * r);
+  // pi - r below 0, as r + (pi - 2 r); a select rather than a 0/1 factor
+  // (one multiply less per call; the same bits: r is finite and >= 0, so
+  // 0 * (pi - 2 r) was +0 and r + 0 = r).
+  return r + (x < 0.0f ? std::numbers::pi_v<float> - 2.0f * r : 0.0f);
 }
 
 }  // namespace sg
