@@ -16,6 +16,42 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// Pixel ranges [begin, end) of a row that hold all of its valid pixels.
+struct PixelRange {
+  int begin, end;
+};
+
+// Whether any of valid[u .. u + kBlock - 1] (clipped to w) is set.
+constexpr int kBlock = 16;
+inline bool AnyValid(const std::uint8_t* valid, int u, int w) {
+  if (u + kBlock > w) return std::any_of(valid + u, valid + w, [](std::uint8_t x) { return x != 0; });
+  std::uint64_t lo, hi;
+  std::memcpy(&lo, valid + u, 8);
+  std::memcpy(&hi, valid + u + 8, 8);
+  return (lo | hi) != 0;
+}
+
+// The runs of blocks of kBlock pixels that hold a valid pixel, as pixel
+// ranges (the last one clipped to w): the per-pixel kernels run over these
+// only. The frames have 12-44 % invalid pixels (no depth), in a few long
+// runs per row, and every output of an invalid pixel is a constant (NaN,
+// or a zero angle). Whole blocks, so that the kernels' vector loops (8 or
+// 16 lanes) have no remainder iterations but at the row end.
+constexpr int kMergeGap = kBlock;  // ranges are at least this far apart
+void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
+  ranges->clear();
+  bool open = false;
+  for (int u = 0; u < w; u += kBlock) {
+    const bool any = AnyValid(valid, u, w);
+    if (any && open) {
+      ranges->back().end = std::min(w, u + kBlock);
+    } else if (any) {
+      ranges->push_back({u, std::min(w, u + kBlock)});
+    }
+    open = any;
+  }
+}
+
 // Eq. 3 for one offset (0, du), du > 0, of the forward half-window over one
 // row: each unordered pixel pair is visited once, so the (symmetric) angle
 // is computed once and added to both ends. Normals are in structure-of-
@@ -132,7 +168,8 @@ SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end, const float* __res
 // the counts of rows 0, 1, ... in turn, from the weight rows it is handed
 // (the features stage keeps only a ring of rows). The values are small
 // integers, so every float sum is exact and the order of the additions does
-// not matter.
+// not matter. Over valid ranges only: the weights outside are 0, and only
+// the valid pixels' counts are used.
 class NeighbourCounts {
  public:
   explicit NeighbourCounts(int w, int radius) : w_(w), radius_(radius) {
@@ -143,21 +180,29 @@ class NeighbourCounts {
     column_ = buffer.data() + radius, count_ = column_ + w + radius;
   }
   // Adds a weight row to the column sums (rows 0 .. radius - 1 before the
-  // first Next()).
-  void Add(const float* row) {
-    for (int u = 0; u < w_; ++u) column_[u] += row[u];
-  }
-  // Counts of the next row v from its own weights, those of row v + radius
-  // (`add`, nullptr past the last row) and of row v - radius - 1 (`drop`,
-  // nullptr before the first); valid until the next call.
-  const float* Next(const float* centre, const float* add, const float* drop) {
-    const int w = w_;
-    // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (add != nullptr) Add(add);
-    if (drop != nullptr) {
-      for (int u = 0; u < w; ++u) column_[u] -= drop[u];
+  // first Next()), over its valid ranges.
+  void Add(const float* row, const std::vector<PixelRange>& ranges) {
+    for (const PixelRange& r : ranges) {
+      for (int u = r.begin; u < r.end; ++u) column_[u] += row[u];
     }
-    BoxRow(w, radius_, column_, centre, count_);
+  }
+  // Counts of the next row v (at its valid ranges) from its own weights,
+  // those of row v + radius (`add`, nullptr past the last row) and of row
+  // v - radius - 1 (`drop`, nullptr before the first), each with its valid
+  // ranges; valid until the next call.
+  const float* Next(const float* centre, const std::vector<PixelRange>& ranges,
+                    const float* add, const std::vector<PixelRange>& add_ranges,
+                    const float* drop, const std::vector<PixelRange>& drop_ranges) {
+    // column[u] = valid pixels of column u in rows [v - radius, v + radius].
+    if (add != nullptr) Add(add, add_ranges);
+    if (drop != nullptr) {
+      for (const PixelRange& r : drop_ranges) {
+        for (int u = r.begin; u < r.end; ++u) column_[u] -= drop[u];
+      }
+    }
+    for (const PixelRange& r : ranges) {
+      BoxRow(r.end - r.begin, radius_, column_ + r.begin, centre + r.begin, count_ + r.begin);
+    }
     return count_;
   }
 
@@ -177,15 +222,6 @@ class NeighbourCounts {
   float *column_, *count_;
 };
 
-// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
-// NaN at an invalid pixel. Clears the row's sums for their next use.
-SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
-                            const float* __restrict weight, float* __restrict beta) {
-  for (int u = 0; u < w; ++u) {
-    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
-    sum[u] = 0.0f;
-  }
-}
 
 // x where keep is all ones, +0 (bits 0) or `other` where it is 0: a select
 // on the bits. GCC 12 turned the float selects of SoaNormalsAndGamma into
@@ -222,40 +258,27 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
   }
 }
 
-// Pixel ranges [begin, end) of a row that hold all of its valid pixels.
-struct PixelRange {
-  int begin, end;
-};
-
-// Whether any of valid[u .. u + kBlock - 1] (clipped to w) is set.
-constexpr int kBlock = 16;
-inline bool AnyValid(const std::uint8_t* valid, int u, int w) {
-  if (u + kBlock > w) return std::any_of(valid + u, valid + w, [](std::uint8_t x) { return x != 0; });
-  std::uint64_t lo, hi;
-  std::memcpy(&lo, valid + u, 8);
-  std::memcpy(&hi, valid + u + 8, 8);
-  return (lo | hi) != 0;
+// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
+// NaN at an invalid pixel. Clears the row's sums for their next use.
+SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
+                            const float* __restrict weight, float* __restrict beta) {
+  for (int u = 0; u < w; ++u) {
+    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
+    sum[u] = 0.0f;
+  }
 }
 
-// The runs of blocks of kBlock pixels that hold a valid pixel, as pixel
-// ranges (the last one clipped to w): the per-pixel kernels run over these
-// only. The frames have 12-44 % invalid pixels (no depth), in a few long
-// runs per row, and every output of an invalid pixel is a constant (NaN,
-// or a zero angle). Whole blocks, so that the kernels' vector loops (8 or
-// 16 lanes) have no remainder iterations but at the row end.
-constexpr int kMergeGap = kBlock;  // ranges are at least this far apart
-void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
-  ranges->clear();
-  bool open = false;
-  for (int u = 0; u < w; u += kBlock) {
-    const bool any = AnyValid(valid, u, w);
-    if (any && open) {
-      ranges->back().end = std::min(w, u + kBlock);
-    } else if (any) {
-      ranges->push_back({u, std::min(w, u + kBlock)});
-    }
-    open = any;
+// BetaRow over a row's valid ranges, NaN elsewhere (invalid pixels, whose
+// sums are +0: every pair with an invalid pixel adds +0).
+void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum, const float* count,
+                const float* weight, float* beta) {
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    std::fill(beta + done, beta + r.begin, kNaN);
+    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin, beta + r.begin);
+    done = r.end;
   }
+  std::fill(beta + done, beta + w, kNaN);
 }
 
 // Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
@@ -408,7 +431,7 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
   NeighbourCounts counts(w, radius);
   for (int v = 0; v < std::min(h, radius); ++v) {
     PrepareRow(frame, normals, v, &soa, out);
-    counts.Add(soa.weight(v));
+    counts.Add(soa.weight(v), soa.ranges(v));
   }
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
@@ -416,10 +439,14 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
     const bool add = v + radius < h;
     if (add) PrepareRow(frame, normals, v + radius, &soa, out);
     AccumulateRow(w, h, radius, v, &soa, sum_row, angle_buffer.data());
-    const float* count = counts.Next(soa.weight(v), add ? soa.weight(v + radius) : nullptr,
-                                     v - radius - 1 >= 0 ? soa.weight(v - radius - 1) : nullptr);
-    BetaRow(w, sum_row(v), count, soa.weight(v),
-            out->beta_rad.data() + static_cast<std::size_t>(v) * w);
+    const std::vector<PixelRange>& ranges = soa.ranges(v);
+    const int drop = v - radius - 1;
+    const float* count =
+        counts.Next(soa.weight(v), ranges, add ? soa.weight(v + radius) : nullptr,
+                    soa.ranges(v + radius), drop >= 0 ? soa.weight(drop) : nullptr,
+                    soa.ranges(std::max(drop, 0)));
+    BetaRanges(w, ranges, sum_row(v), count, soa.weight(v),
+               out->beta_rad.data() + static_cast<std::size_t>(v) * w);
     if (row_done) row_done(v);
   }
 }
