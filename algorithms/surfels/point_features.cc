@@ -172,7 +172,7 @@ SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end, const float* __res
 // the valid pixels' counts are used.
 class NeighbourCounts {
  public:
-  explicit NeighbourCounts(int w, int radius) : w_(w), radius_(radius) {
+  explicit NeighbourCounts(int w, int radius) : radius_(radius) {
     thread_local std::vector<float> buffer;
     // Column sums with `radius` zeros on either side (the image border), then
     // the counts.
@@ -218,7 +218,7 @@ class NeighbourCounts {
     }
   }
 
-  int w_, radius_;
+  int radius_;
   float *column_, *count_;
 };
 
