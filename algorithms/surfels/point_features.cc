@@ -10,47 +10,12 @@
 #include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/cie_lab.h"
 #include "algorithms/surfels/fast_angles.h"
+#include "algorithms/surfels/feature_rows.h"
 
 namespace sg {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-// Pixel ranges [begin, end) of a row that hold all of its valid pixels.
-struct PixelRange {
-  int begin, end;
-};
-
-// Whether any of valid[u .. u + kBlock - 1] (clipped to w) is set.
-constexpr int kBlock = 16;
-inline bool AnyValid(const std::uint8_t* valid, int u, int w) {
-  if (u + kBlock > w) return std::any_of(valid + u, valid + w, [](std::uint8_t x) { return x != 0; });
-  std::uint64_t lo, hi;
-  std::memcpy(&lo, valid + u, 8);
-  std::memcpy(&hi, valid + u + 8, 8);
-  return (lo | hi) != 0;
-}
-
-// The runs of blocks of kBlock pixels that hold a valid pixel, as pixel
-// ranges (the last one clipped to w): the per-pixel kernels run over these
-// only. The frames have 12-44 % invalid pixels (no depth), in a few long
-// runs per row, and every output of an invalid pixel is a constant (NaN,
-// or a zero angle). Whole blocks, so that the kernels' vector loops (8 or
-// 16 lanes) have no remainder iterations but at the row end.
-constexpr int kMergeGap = kBlock;  // ranges are at least this far apart
-void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
-  ranges->clear();
-  bool open = false;
-  for (int u = 0; u < w; u += kBlock) {
-    const bool any = AnyValid(valid, u, w);
-    if (any && open) {
-      ranges->back().end = std::min(w, u + kBlock);
-    } else if (any) {
-      ranges->push_back({u, std::min(w, u + kBlock)});
-    }
-    open = any;
-  }
-}
 
 // Eq. 3 for one offset (0, du), du > 0, of the forward half-window over one
 // row: each unordered pixel pair is visited once, so the (symmetric) angle
@@ -162,66 +127,28 @@ SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end, const float* __res
   }
 }
 
-// Number of valid normals in the (2 radius + 1)^2 window of every pixel,
-// centre excluded (the denominator of Eq. 3): a separable box sum of the
-// 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives
-// the counts of rows 0, 1, ... in turn, from the weight rows it is handed
-// (the features stage keeps only a ring of rows). The values are small
-// integers, so every float sum is exact and the order of the additions does
-// not matter. Over valid ranges only: the weights outside are 0, and only
-// the valid pixels' counts are used.
-class NeighbourCounts {
- public:
-  explicit NeighbourCounts(int w, int radius) : radius_(radius) {
-    thread_local std::vector<float> buffer;
-    // Column sums with `radius` zeros on either side (the image border), then
-    // the counts.
-    buffer.assign(2 * static_cast<std::size_t>(w) + 2 * radius, 0.0f);
-    column_ = buffer.data() + radius, count_ = column_ + w + radius;
+// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
+// NaN at an invalid pixel. Clears the row's sums for their next use.
+SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
+                            const float* __restrict weight, float* __restrict beta) {
+  for (int u = 0; u < w; ++u) {
+    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
+    sum[u] = 0.0f;
   }
-  // Adds a weight row to the column sums (rows 0 .. radius - 1 before the
-  // first Next()), over its valid ranges.
-  void Add(const float* row, const std::vector<PixelRange>& ranges) {
-    for (const PixelRange& r : ranges) {
-      for (int u = r.begin; u < r.end; ++u) column_[u] += row[u];
-    }
-  }
-  // Counts of the next row v (at its valid ranges) from its own weights,
-  // those of row v + radius (`add`, nullptr past the last row) and of row
-  // v - radius - 1 (`drop`, nullptr before the first), each with its valid
-  // ranges; valid until the next call.
-  const float* Next(const float* centre, const std::vector<PixelRange>& ranges,
-                    const float* add, const std::vector<PixelRange>& add_ranges,
-                    const float* drop, const std::vector<PixelRange>& drop_ranges) {
-    // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (add != nullptr) Add(add, add_ranges);
-    if (drop != nullptr) {
-      for (const PixelRange& r : drop_ranges) {
-        for (int u = r.begin; u < r.end; ++u) column_[u] -= drop[u];
-      }
-    }
-    for (const PixelRange& r : ranges) {
-      BoxRow(r.end - r.begin, radius_, column_ + r.begin, centre + r.begin, count_ + r.begin);
-    }
-    return count_;
-  }
+}
 
- private:
-  // count[u] = column[u - radius] + ... + column[u + radius] - centre[u]
-  // (column is zero-padded): one vectorised pass per shift, instead of a
-  // running prefix sum, whose serial float additions were a latency chain.
-  SG_SIMD_CLONES static void BoxRow(int w, int radius, const float* __restrict column,
-                                    const float* __restrict centre, float* __restrict count) {
-    for (int u = 0; u < w; ++u) count[u] = -centre[u];
-    for (int k = -radius; k <= radius; ++k) {
-      for (int u = 0; u < w; ++u) count[u] += column[u + k];
-    }
+// BetaRow over a row's valid ranges, NaN elsewhere (invalid pixels, whose
+// sums are +0: every pair with an invalid pixel adds +0).
+void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum, const float* count,
+                const float* weight, float* beta) {
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    std::fill(beta + done, beta + r.begin, kNaN);
+    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin, beta + r.begin);
+    done = r.end;
   }
-
-  int radius_;
-  float *column_, *count_;
-};
-
+  std::fill(beta + done, beta + w, kNaN);
+}
 
 // x where keep is all ones, +0 (bits 0) or `other` where it is 0: a select
 // on the bits. GCC 12 turned the float selects of SoaNormalsAndGamma into
@@ -256,29 +183,6 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
     weight[i] = KeepOr(1.0f, keep);
     valid[i] = static_cast<std::uint8_t>(ok);
   }
-}
-
-// Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
-// NaN at an invalid pixel. Clears the row's sums for their next use.
-SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restrict count,
-                            const float* __restrict weight, float* __restrict beta) {
-  for (int u = 0; u < w; ++u) {
-    beta[u] = weight[u] > 0 ? (count[u] > 0 ? sum[u] / count[u] : 0.0f) : kNaN;
-    sum[u] = 0.0f;
-  }
-}
-
-// BetaRow over a row's valid ranges, NaN elsewhere (invalid pixels, whose
-// sums are +0: every pair with an invalid pixel adds +0).
-void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum, const float* count,
-                const float* weight, float* beta) {
-  int done = 0;
-  for (const PixelRange& r : ranges) {
-    std::fill(beta + done, beta + r.begin, kNaN);
-    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin, beta + r.begin);
-    done = r.end;
-  }
-  std::fill(beta + done, beta + w, kNaN);
 }
 
 // Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
@@ -341,10 +245,10 @@ void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* 
 // for x within 2 pixels of a range only (further away every term is +0, and
 // adding +0 leaves a sum's bits unchanged): so the angle rows must hold
 // zeros in the kMargin columns either side of each range, where an earlier
-// row's ranges may have left angles. Ranges are kMergeGap >= 2 kMargin
+// row's ranges may have left angles. Ranges are a block >= 2 kMargin
 // apart, so the widened ranges of the sums do not overlap.
 constexpr int kMargin = 4;
-static_assert(kMergeGap >= 2 * kMargin);
+static_assert(kValidBlockPx >= 2 * kMargin);
 void ZeroRangeMargins(int w, const std::vector<PixelRange>& ranges, float* angle,
                       std::size_t stride, int rows) {
   for (int k = 0; k < rows; ++k) {

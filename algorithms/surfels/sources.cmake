@@ -7,6 +7,7 @@ list(APPEND SG_ALGORITHMS_SOURCES
   surfels/cie_lab.cc
   surfels/ceres_refinement_fits.cc
   surfels/ceres_refiner.cc
+  surfels/feature_rows.cc
   surfels/fragments.cc
   surfels/normal_split.cc
   surfels/point_features.cc

@@ -6,6 +6,7 @@ sg_add_test(surfels_tests
     cie_lab_test.cc
     far_range_test.cc
     fast_angles_test.cc
+    feature_rows_test.cc
     normal_split_test.cc
     point_features_test.cc
     surface_model_test.cc
