@@ -11,7 +11,8 @@ namespace {
 // Whether any of valid[u .. u + kValidBlockPx - 1] (clipped to w) is set.
 bool AnyValid(const std::uint8_t* valid, int u, int w) {
   if (u + kValidBlockPx > w) {
-    return std::any_of(valid + u, valid + w, [](std::uint8_t x) { return x != 0; });
+    return std::any_of(valid + u, valid + w,
+                       [](std::uint8_t x) { return x != 0; });
   }
   static_assert(kValidBlockPx == 16);
   std::uint64_t lo, hi;
@@ -24,7 +25,8 @@ bool AnyValid(const std::uint8_t* valid, int u, int w) {
 // (column is zero-padded): one vectorised pass per shift, instead of a
 // running prefix sum, whose serial float additions were a latency chain.
 SG_SIMD_CLONES void BoxRow(int w, int radius, const float* __restrict column,
-                           const float* __restrict centre, float* __restrict count) {
+                           const float* __restrict centre,
+                           float* __restrict count) {
   for (int u = 0; u < w; ++u) count[u] = -centre[u];
   for (int k = -radius; k <= radius; ++k) {
     for (int u = 0; u < w; ++u) count[u] += column[u + k];
@@ -33,7 +35,8 @@ SG_SIMD_CLONES void BoxRow(int w, int radius, const float* __restrict column,
 
 }  // namespace
 
-void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges) {
+void ValidRanges(int w, const std::uint8_t* valid,
+                 std::vector<PixelRange>* ranges) {
   ranges->clear();
   bool open = false;
   for (int u = 0; u < w; u += kValidBlockPx) {
@@ -55,14 +58,17 @@ NeighbourCounts::NeighbourCounts(int w, int radius) : radius_(radius) {
   column_ = buffer.data() + radius, count_ = column_ + w + radius;
 }
 
-void NeighbourCounts::Add(const float* row, const std::vector<PixelRange>& ranges) {
+void NeighbourCounts::Add(const float* row,
+                          const std::vector<PixelRange>& ranges) {
   for (const PixelRange& r : ranges) {
     for (int u = r.begin; u < r.end; ++u) column_[u] += row[u];
   }
 }
 
-const float* NeighbourCounts::Next(const float* centre, const std::vector<PixelRange>& ranges,
-                                   const float* add, const std::vector<PixelRange>& add_ranges,
+const float* NeighbourCounts::Next(const float* centre,
+                                   const std::vector<PixelRange>& ranges,
+                                   const float* add,
+                                   const std::vector<PixelRange>& add_ranges,
                                    const float* drop,
                                    const std::vector<PixelRange>& drop_ranges) {
   // column[u] = valid pixels of column u in rows [v - radius, v + radius].
@@ -73,7 +79,8 @@ const float* NeighbourCounts::Next(const float* centre, const std::vector<PixelR
     }
   }
   for (const PixelRange& r : ranges) {
-    BoxRow(r.end - r.begin, radius_, column_ + r.begin, centre + r.begin, count_ + r.begin);
+    BoxRow(r.end - r.begin, radius_, column_ + r.begin, centre + r.begin,
+           count_ + r.begin);
   }
   return count_;
 }

@@ -22,7 +22,8 @@ struct PixelRange {
 // remainder iterations but at the row end; ranges are at least one block
 // apart. valid[u] is 0 or 1.
 constexpr int kValidBlockPx = 16;
-void ValidRanges(int w, const std::uint8_t* valid, std::vector<PixelRange>* ranges);
+void ValidRanges(int w, const std::uint8_t* valid,
+                 std::vector<PixelRange>* ranges);
 
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
@@ -45,7 +46,8 @@ class NeighbourCounts {
   // each with its valid ranges; valid until the next call.
   const float* Next(const float* centre, const std::vector<PixelRange>& ranges,
                     const float* add, const std::vector<PixelRange>& add_ranges,
-                    const float* drop, const std::vector<PixelRange>& drop_ranges);
+                    const float* drop,
+                    const std::vector<PixelRange>& drop_ranges);
 
  private:
   int radius_;

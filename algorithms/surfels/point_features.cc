@@ -58,10 +58,12 @@ SG_SIMD_CLONES void AccumulateOtherRow(
 // a1[u], a2[u] = the angles of the pairs (u, u + 1), (u, u + 2); pairs
 // reaching into the zero-weight pad columns right of the row (SoaRing) are
 // +0, so a1[w - 1], a2[w - 2], a2[w - 1] = +0.
-SG_SIMD_CLONES void SameRowAnglesRadius2(int u_begin, int u_end, const float* __restrict nx,
+SG_SIMD_CLONES void SameRowAnglesRadius2(int u_begin, int u_end,
+                                         const float* __restrict nx,
                                          const float* __restrict ny,
                                          const float* __restrict nz,
-                                         const float* __restrict weight, float* __restrict a1,
+                                         const float* __restrict weight,
+                                         float* __restrict a1,
                                          float* __restrict a2) {
   for (int u = u_begin; u < u_end; ++u) {
     const float d1 = nx[u] * nx[u + 1] + ny[u] * ny[u + 1] + nz[u] * nz[u + 1];
@@ -75,8 +77,10 @@ SG_SIMD_CLONES void SameRowAnglesRadius2(int u_begin, int u_end, const float* __
 // the order of AccumulateSameRow's loops for du = 1 then 2 (i side, j side);
 // a1, a2 have zero pads left of the row, and +0 terms leave the sums' bits
 // unchanged (the sums are >= +0).
-SG_SIMD_CLONES void AddSameRowAngles(int x_begin, int x_end, const float* __restrict a1,
-                                     const float* __restrict a2, float* __restrict sum) {
+SG_SIMD_CLONES void AddSameRowAngles(int x_begin, int x_end,
+                                     const float* __restrict a1,
+                                     const float* __restrict a2,
+                                     float* __restrict sum) {
   for (int x = x_begin; x < x_end; ++x) {
     float s = sum[x];
     s += a1[x];
@@ -96,10 +100,12 @@ SG_SIMD_CLONES void AddSameRowAngles(int x_begin, int x_end, const float* __rest
 // +0, which leaves every sum's bits unchanged (the sums are >= +0), so each
 // sum gets the same value as from the single-offset calls, which skip them.
 SG_SIMD_CLONES void AnglesOtherRowRadius2(
-    int u_begin, int u_end, const float* __restrict nxi, const float* __restrict nyi,
-    const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
-    const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
-    float* __restrict sum_i, int stride, float* __restrict angle) {
+    int u_begin, int u_end, const float* __restrict nxi,
+    const float* __restrict nyi, const float* __restrict nzi,
+    const float* __restrict wi, const float* __restrict nxj,
+    const float* __restrict nyj, const float* __restrict nzj,
+    const float* __restrict wj, float* __restrict sum_i, int stride,
+    float* __restrict angle) {
   for (int u = u_begin; u < u_end; ++u) {
     const float xi = nxi[u], yi = nyi[u], zi = nzi[u], vi = wi[u];
     float s = sum_i[u];
@@ -118,8 +124,9 @@ SG_SIMD_CLONES void AnglesOtherRowRadius2(
 // (x - du, x) for du = -2 .. 2 in that order (the order of the single-offset
 // calls). The angle rows have two zero columns on either side (pairs whose
 // i side is outside the row), adding +0 as above.
-SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end, const float* __restrict angle,
-                                      int stride, float* __restrict sum_j) {
+SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end,
+                                      const float* __restrict angle, int stride,
+                                      float* __restrict sum_j) {
   for (int x = x_begin; x < x_end; ++x) {
     float s = sum_j[x];
     for (int k = 0; k < 5; ++k) s += angle[k * stride + x - (k - 2)];
@@ -139,12 +146,13 @@ SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restric
 
 // BetaRow over a row's valid ranges, NaN elsewhere (invalid pixels, whose
 // sums are +0: every pair with an invalid pixel adds +0).
-void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum, const float* count,
-                const float* weight, float* beta) {
+void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum,
+                const float* count, const float* weight, float* beta) {
   int done = 0;
   for (const PixelRange& r : ranges) {
     std::fill(beta + done, beta + r.begin, kNaN);
-    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin, beta + r.begin);
+    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin,
+            beta + r.begin);
     done = r.end;
   }
   std::fill(beta + done, beta + w, kNaN);
@@ -155,7 +163,8 @@ void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum, const 
 // masked stores, each behind a test-and-branch on the mask, in the AVX2
 // clone (callgrind: 20.8 -> 15.4 instructions per pixel with bit selects).
 inline float KeepOr(float x, std::uint32_t keep, std::uint32_t other_bits = 0) {
-  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(x) & keep) | (other_bits & ~keep));
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(x) & keep) |
+                              (other_bits & ~keep));
 }
 
 // Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
@@ -172,14 +181,16 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
     const float qx = normals[i].x(), qy = normals[i].y(), qz = normals[i].z();
     // & rather than && (no short-circuit): 15.4 against 17.7 instructions
     // per pixel in the AVX2 clone.
-    const std::uint32_t ok =
-        static_cast<std::uint32_t>(std::isfinite(px)) & static_cast<std::uint32_t>(std::isfinite(py)) &
-        static_cast<std::uint32_t>(std::isfinite(pz)) & static_cast<std::uint32_t>(std::isfinite(qx));
+    const std::uint32_t ok = static_cast<std::uint32_t>(std::isfinite(px)) &
+                             static_cast<std::uint32_t>(std::isfinite(py)) &
+                             static_cast<std::uint32_t>(std::isfinite(pz)) &
+                             static_cast<std::uint32_t>(std::isfinite(qx));
     const std::uint32_t keep = 0u - ok;
     const float cosine = (qx * px + (qy * py + qz * pz)) /
                          std::sqrt(px * px + (py * py + pz * pz));  // as Eigen's dot, norm;
     gamma[i] = KeepOr(FastAcos(cosine), keep, kNaNBits);
-    nx[i] = KeepOr(qx, keep), ny[i] = KeepOr(qy, keep), nz[i] = KeepOr(qz, keep);
+    nx[i] = KeepOr(qx, keep), ny[i] = KeepOr(qy, keep),
+    nz[i] = KeepOr(qz, keep);
     weight[i] = KeepOr(1.0f, keep);
     valid[i] = static_cast<std::uint8_t>(ok);
   }
@@ -199,7 +210,8 @@ class SoaRing {
     thread_local std::vector<float> buffer;
     thread_local std::vector<std::vector<PixelRange>> range_buffer;
     buffer.assign(4 * static_cast<std::size_t>(rows_) * stride_, 0.0f);
-    if (range_buffer.size() < static_cast<std::size_t>(rows_)) range_buffer.resize(rows_);
+    if (range_buffer.size() < static_cast<std::size_t>(rows_))
+      range_buffer.resize(rows_);
     data_ = buffer.data() + kPad;
     ranges_ = range_buffer.data();
   }
@@ -224,16 +236,17 @@ void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* 
   const int w = frame.width;
   const std::size_t i0 = static_cast<std::size_t>(v) * w;
   std::uint8_t* valid = out->valid.data() + i0;
-  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0, soa->nx(v),
-                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0, valid);
+  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0,
+                     soa->nx(v), soa->ny(v), soa->nz(v), soa->weight(v),
+                     out->gamma_rad.data() + i0, valid);
   std::vector<PixelRange>& ranges = soa->ranges(v);
   ValidRanges(w, valid, &ranges);
   float* lab = out->lab.data()[i0].data();
   int done = 0;
   for (const PixelRange& r : ranges) {
     std::fill(lab + 3 * done, lab + 3 * r.begin, kNaN);
-    RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin, valid + r.begin,
-             lab + 3 * r.begin);
+    RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin,
+             valid + r.begin, lab + 3 * r.begin);
     done = r.end;
   }
   std::fill(lab + 3 * done, lab + 3 * w, kNaN);
@@ -249,8 +262,8 @@ void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* 
 // apart, so the widened ranges of the sums do not overlap.
 constexpr int kMargin = 4;
 static_assert(kValidBlockPx >= 2 * kMargin);
-void ZeroRangeMargins(int w, const std::vector<PixelRange>& ranges, float* angle,
-                      std::size_t stride, int rows) {
+void ZeroRangeMargins(int w, const std::vector<PixelRange>& ranges,
+                      float* angle, std::size_t stride, int rows) {
   for (int k = 0; k < rows; ++k) {
     float* row = angle + k * stride;
     for (const PixelRange& r : ranges) {
@@ -298,10 +311,10 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
     if (radius == 2) {
       // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
       for (const PixelRange& r : ranges) {
-        AnglesOtherRowRadius2(r.begin, r.end, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4,
-                              padded);
-        AddOtherRowAngles(std::max(0, r.begin - 2), std::min(w, r.end + 2), padded, w + 4,
-                          sum_j);
+        AnglesOtherRowRadius2(r.begin, r.end, nx, ny, nz, wi, jx, jy, jz, wj,
+                              sum_i, w + 4, padded);
+        AddOtherRowAngles(std::max(0, r.begin - 2), std::min(w, r.end + 2),
+                          padded, w + 4, sum_j);
       }
       continue;
     }
@@ -345,10 +358,10 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
     AccumulateRow(w, h, radius, v, &soa, sum_row, angle_buffer.data());
     const std::vector<PixelRange>& ranges = soa.ranges(v);
     const int drop = v - radius - 1;
-    const float* count =
-        counts.Next(soa.weight(v), ranges, add ? soa.weight(v + radius) : nullptr,
-                    soa.ranges(v + radius), drop >= 0 ? soa.weight(drop) : nullptr,
-                    soa.ranges(std::max(drop, 0)));
+    const float* count = counts.Next(
+        soa.weight(v), ranges, add ? soa.weight(v + radius) : nullptr,
+        soa.ranges(v + radius), drop >= 0 ? soa.weight(drop) : nullptr,
+        soa.ranges(std::max(drop, 0)));
     BetaRanges(w, ranges, sum_row(v), count, soa.weight(v),
                out->beta_rad.data() + static_cast<std::size_t>(v) * w);
     if (row_done) row_done(v);

@@ -33,13 +33,16 @@ TEST(FastAnglesTest, FastAcosKeepsItsBitsAndAccuracy) {
     const float got = FastAcos(x);
     mismatches += std::bit_cast<std::uint32_t>(got) !=
                   std::bit_cast<std::uint32_t>(FastAcosWithFactor(x));
-    if (std::abs(x) <= 1.0f) max_error = std::max(max_error, std::abs(got - std::acos(double{x})));
+    if (std::abs(x) <= 1.0f)
+      max_error = std::max(max_error, std::abs(got - std::acos(double{x})));
   };
   for (std::uint64_t bits = 0; bits < (1ull << 32); bits += 4099) {
     check(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
   }
-  for (float x : {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, std::numeric_limits<float>::quiet_NaN(),
-                  std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()}) {
+  for (float x : {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f,
+                  std::numeric_limits<float>::quiet_NaN(),
+                  std::numeric_limits<float>::infinity(),
+                  -std::numeric_limits<float>::infinity()}) {
     check(x);
   }
   EXPECT_EQ(mismatches, 0u);

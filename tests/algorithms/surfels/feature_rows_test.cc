@@ -34,8 +34,10 @@ TEST(FeatureRowsTest, ValidRangesAreTheBlocksWithAValidPixel) {
       }
       for (int b = 0; b < w; b += kValidBlockPx) {
         bool any = false;
-        for (int u = b; u < std::min(w, b + kValidBlockPx); ++u) any = any || valid[u];
-        ASSERT_EQ(any, static_cast<bool>(covered[b])) << "w " << w << " block " << b;
+        for (int u = b; u < std::min(w, b + kValidBlockPx); ++u)
+          any = any || valid[u];
+        ASSERT_EQ(any, static_cast<bool>(covered[b]))
+            << "w " << w << " block " << b;
       }
     }
   }
@@ -48,27 +50,35 @@ TEST(FeatureRowsTest, NeighbourCountsAsAPlainWindowCount) {
   for (int radius : {1, 2, 3}) {
     std::mt19937 rng(radius);
     std::vector<std::uint8_t> valid(w * h);
-    for (int i = 0; i < w * h; ++i) valid[i] = (i / 23) % 3 != 0 && rng() % 5 != 0;
+    for (int i = 0; i < w * h; ++i)
+      valid[i] = (i / 23) % 3 != 0 && rng() % 5 != 0;
     std::vector<float> weight(valid.begin(), valid.end());
     std::vector<std::vector<PixelRange>> ranges(h);
-    for (int v = 0; v < h; ++v) ValidRanges(w, valid.data() + v * w, &ranges[v]);
+    for (int v = 0; v < h; ++v)
+      ValidRanges(w, valid.data() + v * w, &ranges[v]);
     NeighbourCounts counts(w, radius);
-    for (int v = 0; v < radius; ++v) counts.Add(weight.data() + v * w, ranges[v]);
+    for (int v = 0; v < radius; ++v)
+      counts.Add(weight.data() + v * w, ranges[v]);
     for (int v = 0; v < h; ++v) {
       const bool add = v + radius < h, drop = v - radius - 1 >= 0;
-      const float* count = counts.Next(
-          weight.data() + v * w, ranges[v], add ? weight.data() + (v + radius) * w : nullptr,
-          ranges[add ? v + radius : 0], drop ? weight.data() + (v - radius - 1) * w : nullptr,
-          ranges[drop ? v - radius - 1 : 0]);
+      const float* count =
+          counts.Next(weight.data() + v * w, ranges[v],
+                      add ? weight.data() + (v + radius) * w : nullptr,
+                      ranges[add ? v + radius : 0],
+                      drop ? weight.data() + (v - radius - 1) * w : nullptr,
+                      ranges[drop ? v - radius - 1 : 0]);
       for (int u = 0; u < w; ++u) {
         if (!valid[v * w + u]) continue;
         int expected = -1;  // the centre
-        for (int vv = std::max(0, v - radius); vv <= std::min(h - 1, v + radius); ++vv) {
-          for (int uu = std::max(0, u - radius); uu <= std::min(w - 1, u + radius); ++uu) {
+        for (int vv = std::max(0, v - radius);
+             vv <= std::min(h - 1, v + radius); ++vv) {
+          for (int uu = std::max(0, u - radius);
+               uu <= std::min(w - 1, u + radius); ++uu) {
             expected += valid[vv * w + uu];
           }
         }
-        ASSERT_EQ(count[u], static_cast<float>(expected)) << radius << " " << v << " " << u;
+        ASSERT_EQ(count[u], static_cast<float>(expected))
+            << radius << " " << v << " " << u;
       }
     }
   }

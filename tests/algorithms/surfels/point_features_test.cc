@@ -186,8 +186,10 @@ TEST(PointFeaturesTest, HolesOfEveryWidthKeepBetaAndLab) {
   ExpectBetaAsPlainEq3(frame, "holes", 1);
   NormalImage normals;
   PointFeatures f;
-  ASSERT_TRUE(EstimateOrganizedNormals(frame, SurfelOptions().normals, &normals).ok());
-  ASSERT_TRUE(ComputePointFeatures(frame, normals, SurfelOptions().sigma_px, &f).ok());
+  ASSERT_TRUE(
+      EstimateOrganizedNormals(frame, SurfelOptions().normals, &normals).ok());
+  ASSERT_TRUE(
+      ComputePointFeatures(frame, normals, SurfelOptions().sigma_px, &f).ok());
   std::vector<Eigen::Vector3f> all;
   ComputeLab(frame, &all);
   std::size_t valid = 0;
@@ -198,7 +200,8 @@ TEST(PointFeaturesTest, HolesOfEveryWidthKeepBetaAndLab) {
     }
     ++valid;
     for (int c = 0; c < 3; ++c) {
-      ASSERT_EQ(std::bit_cast<std::uint32_t>(f.lab[i][c]), std::bit_cast<std::uint32_t>(all[i][c]))
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(f.lab[i][c]),
+                std::bit_cast<std::uint32_t>(all[i][c]))
           << i;
     }
   }
