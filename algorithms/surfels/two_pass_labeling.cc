@@ -19,12 +19,14 @@ using two_pass_detail::EquivalenceTable;
 using two_pass_detail::LabelRow;
 using two_pass_detail::LabelRowScratchBytes;
 
-// Comparator bits of one pixel row v > 0 (or v = 0 with prev = nullptr):
-// out_left[u], out_diag[u], out_top[u] = 1 when Eq. 1 joins pixel (u, v)
-// with its left, left-top or top neighbour, i.e. D_c^2 < threshold^2. An
-// invalid pixel has a NaN point, beta or gamma, so every comparison with it
-// is false without a branch. Row-wise over contiguous arrays so the
-// arithmetic vectorises; the labelling loop then only reads bits.
+// The link code of every pixel of one row (the labelling loop reads only
+// these): bit 3 = the pixel is valid, bits 0, 1, 2 = Eq. 1 joins it with its
+// left, left-top, top neighbour (D_c^2 < threshold^2) and that neighbour is
+// valid; 0 for an invalid pixel. `prev` is the row above (for row 0 any
+// row, with valid_above all 0); valid flags are 0 or 1 (PointFeatures). An
+// invalid pixel has a NaN point, beta or gamma, so a comparison with it is
+// false; the validity masks make the code safe even for features whose
+// valid flags and NaNs disagree.
 struct RowArrays {
   const float *x, *y, *z, *beta, *gamma;
 };
@@ -32,20 +34,30 @@ struct ComparatorConstants {
   float t2, inv_beta, inv_gamma, inv_fx, step_per_m2, diagonal;
 };
 
-// Cloned for AVX2 (dispatched at load time): 8 pixels per instruction where
-// the CPU has it, SSE2 otherwise; no FMA, so both give the same bits. The
-// arrays are copied into local restrict pointers: the byte outputs may
-// alias anything, and GCC would otherwise reload the struct's pointers after
+// Cloned for AVX-512 / AVX2 (dispatched at load time), SSE2 otherwise; no
+// FMA, so every clone gives the same bits. One loop for the three
+// neighbours: the pixel's point, features and Eq. 2's spacing are loaded and
+// computed once (the top and left terms share 1 / spacing; the same
+// expressions as before, so the same bits). `bits` is a row of scratch.
+// The arrays are copied into local restrict pointers: the outputs may alias
+// anything, and GCC would otherwise reload the struct's pointers after
 // every store and vectorise nothing.
-SG_SIMD_CLONES void RowComparisons(
-    int w, const RowArrays& cur, const RowArrays* prev, const ComparatorConstants& c,
-    std::uint8_t* __restrict out_left, std::uint8_t* __restrict out_diag,
-    std::uint8_t* __restrict out_top) {
+SG_SIMD_CLONES void RowComparisons(int w, const RowArrays& cur, const RowArrays& prev,
+                                   const ComparatorConstants& c,
+                                   const std::uint8_t* __restrict valid,
+                                   const std::uint8_t* __restrict valid_above,
+                                   std::uint32_t* __restrict bits,
+                                   std::uint8_t* __restrict code) {
   const float* __restrict x = cur.x;
   const float* __restrict y = cur.y;
   const float* __restrict z = cur.z;
   const float* __restrict beta = cur.beta;
   const float* __restrict gamma = cur.gamma;
+  const float* __restrict px = prev.x;
+  const float* __restrict py = prev.y;
+  const float* __restrict pz = prev.z;
+  const float* __restrict pb = prev.beta;
+  const float* __restrict pg = prev.gamma;
   const float t2 = c.t2, inv_beta = c.inv_beta, inv_gamma = c.inv_gamma;
   const float inv_fx = c.inv_fx, step_per_m2 = c.step_per_m2, diagonal = c.diagonal;
   // D_c^2 of Eq. 2 between (u, this row) and (ub, row q).
@@ -57,37 +69,29 @@ SG_SIMD_CLONES void RowComparisons(
     const float dg = (gamma[u] - qg[ub]) * inv_gamma;
     return dp2 + db * db + dg * dg;
   };
-  out_left[0] = out_diag[0] = 0;
-  if (prev == nullptr) {
-    for (int u = 0; u < w; ++u) out_top[u] = out_diag[u] = 0;
-    for (int u = 1; u < w; ++u) {
-      const float footprint = z[u] * inv_fx, step = step_per_m2 * z[u] * z[u];
-      const float inv_side = 1.0f / (footprint + step);
-      out_left[u] = d2(u, x, y, z, beta, gamma, u - 1, inv_side) < t2;
-    }
-    return;
-  }
-  const float* __restrict px = prev->x;
-  const float* __restrict py = prev->y;
-  const float* __restrict pz = prev->z;
-  const float* __restrict pb = prev->beta;
-  const float* __restrict pg = prev->gamma;
-  for (int u = 0; u < w; ++u) {
-    const float footprint = z[u] * inv_fx, step = step_per_m2 * z[u] * z[u];
+  // The comparator bits (without validity) go to 32-bit words, then the
+  // codes to bytes in a second loop: with the byte output in the float loop
+  // GCC's AVX-512 clone took 64 pixels per step (4 float vectors of each
+  // input, spilling registers) and left up to 63 pixels of every row to a
+  // scalar epilogue, which made the one loop slower than three.
+  {
+    const float footprint = z[0] * inv_fx, step = step_per_m2 * z[0] * z[0];
     const float inv_side = 1.0f / (footprint + step);
-    out_top[u] = d2(u, px, py, pz, pb, pg, u, inv_side) < t2;
+    bits[0] = d2(0, px, py, pz, pb, pg, 0, inv_side) < t2 ? 4u : 0u;
   }
-  // One loop per neighbour: GCC vectorises a loop with one byte output
-  // for AVX2, not one with two.
   for (int u = 1; u < w; ++u) {
     const float footprint = z[u] * inv_fx, step = step_per_m2 * z[u] * z[u];
     const float inv_side = 1.0f / (footprint + step);
-    out_left[u] = d2(u, x, y, z, beta, gamma, u - 1, inv_side) < t2;
-  }
-  for (int u = 1; u < w; ++u) {
-    const float footprint = z[u] * inv_fx, step = step_per_m2 * z[u] * z[u];
     const float inv_diagonal = 1.0f / (diagonal * footprint + step);
-    out_diag[u] = d2(u, px, py, pz, pb, pg, u - 1, inv_diagonal) < t2;
+    const std::uint32_t left = d2(u, x, y, z, beta, gamma, u - 1, inv_side) < t2 ? 1u : 0u;
+    const std::uint32_t diag = d2(u, px, py, pz, pb, pg, u - 1, inv_diagonal) < t2 ? 2u : 0u;
+    const std::uint32_t top = d2(u, px, py, pz, pb, pg, u, inv_side) < t2 ? 4u : 0u;
+    bits[u] = left | diag | top;
+  }
+  code[0] = static_cast<std::uint8_t>((8u | (bits[0] & (valid_above[0] << 2))) * valid[0]);
+  for (int u = 1; u < w; ++u) {
+    const std::uint32_t mask = valid[u - 1] | (valid_above[u - 1] << 1) | (valid_above[u] << 2);
+    code[u] = static_cast<std::uint8_t>((8u | (bits[u] & mask)) * valid[u]);
   }
 }
 
@@ -97,25 +101,6 @@ SG_SIMD_CLONES void SplitXyz(
     float* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = xyz[3 * i], y[i] = xyz[3 * i + 1], z[i] = xyz[3 * i + 2];
-  }
-}
-
-// One code per pixel of a row for the labelling loop: bit 3 = the pixel is
-// valid, bits 0, 1, 2 = Eq. 1 joins it with its left, left-top, top
-// neighbour and that neighbour is valid (0 for an invalid pixel). The
-// validity masks make the code safe even for features whose valid flags
-// and NaNs disagree. Branch-free, so it vectorises.
-SG_SIMD_CLONES void RowCodes(int w, const std::uint8_t* __restrict valid,
-                             const std::uint8_t* __restrict valid_above,
-                             const std::uint8_t* __restrict left,
-                             const std::uint8_t* __restrict diag,
-                             const std::uint8_t* __restrict top,
-                             std::uint8_t* __restrict code) {
-  code[0] = valid[0] ? static_cast<std::uint8_t>(8 | ((top[0] & valid_above[0]) << 2)) : 0;
-  for (int u = 1; u < w; ++u) {
-    const int links = (left[u] & valid[u - 1]) | ((diag[u] & valid_above[u - 1]) << 1) |
-                      ((top[u] & valid_above[u]) << 2);
-    code[u] = valid[u] ? static_cast<std::uint8_t>(8 | links) : 0;
   }
 }
 
@@ -165,10 +150,12 @@ class TwoPassLabeler {
     thread_local std::vector<float> xyz_buffer;
     thread_local std::vector<std::uint8_t> bits_buffer;
     xyz_buffer.resize(6 * static_cast<std::size_t>(w_));
-    bits_buffer.resize(5 * static_cast<std::size_t>(w_) + LabelRowScratchBytes(w_));
+    thread_local std::vector<std::uint32_t> links_buffer;
+    links_buffer.resize(w_);
+    links_ = links_buffer.data();
+    bits_buffer.resize(2 * static_cast<std::size_t>(w_) + LabelRowScratchBytes(w_));
     cur_xyz_ = xyz_buffer.data(), prev_xyz_ = cur_xyz_ + 3 * w_;
-    left_ = bits_buffer.data(), diag_ = left_ + w_, top_ = diag_ + w_;
-    code_ = top_ + w_, no_row_ = code_ + w_, work_ = no_row_ + w_;
+    code_ = bits_buffer.data(), no_row_ = code_ + w_, work_ = no_row_ + w_;
     std::fill(no_row_, no_row_ + w_, 0);  // validity of the row above row 0
     labels->resize(frame.size());         // every pixel is written by LabelRow
     lab_ = labels->data();
@@ -187,8 +174,9 @@ class TwoPassLabeler {
     const std::size_t above = v > 0 ? row - w : row;  // unused when v = 0
     const RowArrays prev{prev_xyz_, prev_xyz_ + w, prev_xyz_ + 2 * w, beta + above,
                          gamma + above};
-    RowComparisons(w, cur, v > 0 ? &prev : nullptr, c_, left_, diag_, top_);
-    RowCodes(w, valid + row, v > 0 ? valid + above : no_row_, left_, diag_, top_, code_);
+    // Row 0 compares with itself; no_row_ (all 0) drops those links.
+    RowComparisons(w, cur, v > 0 ? prev : cur, c_, valid + row, v > 0 ? valid + above : no_row_,
+                   links_, code_);
     // The rows below are written later, so a run's fill may spill into them.
     const int limit = v + 1 < frame_.height ? 2 * w : w;
     LabelRow(w, code_, lab_ + above, &table_, lab_ + row, limit, work_);
@@ -200,19 +188,28 @@ class TwoPassLabeler {
   // created in raster order and a set's root is its smallest label, so the
   // sets appear in the order of their roots: one sweep over the table in
   // label order resolves every label (a root numbers its set, any other
-  // label copies its smaller root's number), then the image is a lookup.
+  // label copies its parent's number), then the image is a lookup.
   // Returns the number of segments.
   std::uint32_t Finish() {
     const std::uint32_t num_provisional = table_.size();
     thread_local std::vector<std::uint32_t> final_label;
-    // Every entry 1 .. num_provisional - 1 is written below before it is
-    // read (a label's root is not larger than it), so no clearing pass.
+    // A label's parent is not larger than it (unions hang the larger root
+    // under the smaller, path halving only shortens paths), so in label
+    // order its parent's number is final before it is needed: no Find, and
+    // a select, not a branch, between a root's new number and its parent's.
+    // Every entry 1 .. num_provisional - 1 is written before it is used, so
+    // no clearing pass (a root reads its own stale entry and drops it).
     if (final_label.size() < num_provisional) final_label.resize(num_provisional);
-    final_label[0] = 0;
+    const std::uint32_t* parent = table_.parent();
+    std::uint32_t* out = final_label.data();
+    out[0] = 0;
     std::uint32_t next = 0;
     for (std::uint32_t x = 1; x < num_provisional; ++x) {
-      const std::uint32_t root = table_.Find(x);
-      final_label[x] = root == x ? ++next : final_label[root];
+      const std::uint32_t p = parent[x];
+      const std::uint32_t root = p == x ? 1u : 0u;
+      next += root;
+      const std::uint32_t inherited = out[p];
+      out[x] = root != 0 ? next : inherited;
     }
     Relabel(frame_.size(), final_label.data(), lab_);  // final_label[0] = 0
     return next;
@@ -225,7 +222,8 @@ class TwoPassLabeler {
   const int w_;
   EquivalenceTable table_;
   float *cur_xyz_, *prev_xyz_;
-  std::uint8_t *left_, *diag_, *top_, *code_, *no_row_, *work_;
+  std::uint32_t* links_;  // comparator bits of the current row
+  std::uint8_t *code_, *no_row_, *work_;
   std::uint32_t* lab_;
 };
 

@@ -10,7 +10,8 @@
 namespace sg::two_pass_detail {
 
 // Union-find over provisional labels; the root of a set is its smallest
-// label, so the result does not depend on the order of the unions. Sized
+// label, so the result does not depend on the order of the unions, and
+// every label's parent is not larger than the label (Finish relies on it). Sized
 // for the worst case (one label per pixel) up front, so a new label is a
 // store and a counter increment, without a branch (see LabelRow).
 class EquivalenceTable {
