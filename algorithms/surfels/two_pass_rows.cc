@@ -1,6 +1,7 @@
 // The first pass of TwoPassLabeling over one row (two_pass_rows.h).
 //
-// A run is a maximal sequence of valid pixels joined by left links; all its
+// A run is a maximal sequence of valid pixels joined by left links (or
+// known to be in their left neighbour's set, see WorkFlag); all its
 // pixels are in one set, so they share one label: the first label of the
 // row above that a pixel of the run links to (top or left-top), or a new
 // label when the run links to none. Every other linked label above is
@@ -31,14 +32,19 @@
 namespace sg::two_pass_detail {
 namespace {
 
-// work[u] = 1 where pixel u is valid and not "seen". A pixel that
-// continues a run (left link) is seen when its links cannot change the
-// state: it links to nothing above, or every label it links to equals the
+// work[u] = 1 where pixel u is valid and not "seen". A seen pixel cannot
+// change the state, so it is not visited: one that continues a run (left
+// link) and links to nothing above, or one that links above only to the
 // last label seen, which is known from its left neighbour alone when that
 // one has a link above: after a pixel with a top link the last label is its
 // top label (above[u - 1]), after one with only a left-top link its
 // left-top label (above[u - 2]); by induction this holds after seen pixels
-// too. Every other valid pixel (run starts included) is a work pixel.
+// too. The latter is seen even without a left link: it is in the set of
+// that label, as the open run is, so it joins the open run (its label and
+// fill; the sets are unchanged, and it creates no label, as it links
+// above). This skips about a fifth of the run starts of the real frames
+// (adjacent runs split by the left comparison that link to one label
+// above). Every other valid pixel is a work pixel.
 // The work flag of pixel u >= 1 from its code, its left neighbour's code
 // and the labels above at u, u - 1 and u - 2 (`above2`; any value at u = 1,
 // where the left neighbour has no left-top link, so it is not used).
@@ -49,7 +55,7 @@ inline std::uint8_t WorkFlag(std::uint32_t c, std::uint32_t previous, std::uint3
   const std::uint32_t diag_same = (~c >> 1) | (above1 == last ? 1u : 0u);
   const std::uint32_t top_same = (~c >> 2) | (above0 == last ? 1u : 0u);
   const std::uint32_t no_link = (c & 6u) == 0 ? 1u : 0u;
-  const std::uint32_t seen = c & (no_link | (known & diag_same & top_same)) & 1u;
+  const std::uint32_t seen = ((c & no_link) | (known & diag_same & top_same & ~no_link)) & 1u;
   return static_cast<std::uint8_t>((c != 0 ? 1u : 0u) & ~seen);
 }
 

@@ -1,8 +1,10 @@
 // The first pass over a row (two_pass_rows.cc: work pixels from a
 // vectorised pass, visited over a bit mask) against the plain run-by-run
-// loop that visits every pixel: on random link codes, the same provisional
-// labels, the same number of labels and the same union-find roots, row
-// after row.
+// loop that visits every pixel: on random link codes, the same number of
+// labels, the same union-find root of every label and of every pixel's
+// label (the provisional labels themselves may differ within a set: the
+// fast pass lets a pixel join its left neighbour's run when it links only
+// to that run's last label above), row after row.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,8 +98,14 @@ void ExpectSameAsPlain(int w, int h, double link_p, unsigned seed) {
              ours.data() + row, limit, scratch.data());
   }
   ASSERT_EQ(table.size(), plain_size);
-  EXPECT_TRUE(std::equal(plain.begin(), plain.end(), ours.begin()));
   for (std::uint32_t x = 1; x < plain_size; ++x) ASSERT_EQ(table.Find(x), plain_roots[x]) << x;
+  std::size_t differ = 0, joined = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    differ += table.Find(ours[i]) != plain_roots[plain[i]];
+    joined += ours[i] != plain[i];
+  }
+  EXPECT_EQ(differ, 0u);
+  if (w >= 64) EXPECT_GT(joined, 0u);  // the joining rule was exercised
 }
 
 TEST(TwoPassRowsTest, EqualsThePlainLoopOnRandomCodes) {
