@@ -42,7 +42,7 @@ namespace {
 // too. The latter is seen even without a left link: it is in the set of
 // that label, as the open run is, so it joins the open run (its label and
 // fill; the sets are unchanged, and it creates no label, as it links
-// above). This skips about a fifth of the run starts of the real frames
+// above). This skips about a tenth of the run starts of the real frames
 // (adjacent runs split by the left comparison that link to one label
 // above). Every other valid pixel is a work pixel.
 // The work flag of pixel u >= 1 from its code, its left neighbour's code
@@ -83,14 +83,14 @@ inline std::uint64_t PackBits8(const std::uint8_t* bytes) {
   return (x * 0x0102040810204080ull) >> 56;
 }
 
-// lab[start, end) = l, in blocks of 16 labels (one or two vector stores),
+// lab[start, end) = l, in blocks of 32 labels (a few vector stores),
 // the first block unconditionally: runs on the real frames are mostly a few
 // pixels long, so the loop is rarely entered and its length-dependent
 // branch rarely mispredicted. The last block may spill past `end` onto
 // pixels the first pass writes later (the rest of this row, the next row),
 // never past lab[limit - 1]; near the limit an exact fill.
 inline void FillRun(std::uint32_t* lab, int start, int end, int limit, std::uint32_t l) {
-  constexpr int kBlock = 16;
+  constexpr int kBlock = 32;  // 16 before: 4 % slower on the real frames
   if (end + kBlock - 1 < limit) {
     for (int k = 0; k < kBlock; ++k) lab[start + k] = l;
     for (int u = start + kBlock; u < end; u += kBlock) {
