@@ -14,52 +14,60 @@
 namespace sg::normals_detail {
 namespace {
 
-// Zeroth, first and second moments of the valid points of a region. Sums are
+// First and second moments of the valid points of a region. Sums are
 // double: over a 640x480 frame, float loses the millimetre differences the
 // covariance of a small window depends on (the integral of x^2 reaches
-// ~1e3 m^2 while a window's scatter is ~1e-6 m^2).
-// Channels N, X, Y, Z | XX, XY, XZ, YY | YZ, ZZ as 4-, 4- and 2-wide
-// vectors: one AVX2 op each in the AVX2 clones (two SSE2 ops otherwise).
-// Per channel the operations and their order are those of a scalar loop, so
-// every clone gives the same bits. The vector types are 8-byte aligned so
-// Moments packs to 80 bytes.
-typedef double Double4 __attribute__((vector_size(32), aligned(8)));
+// ~1e3 m^2 while a window's scatter is ~1e-6 m^2). The count of valid
+// points is an integer integral of its own (exact, so no N lane).
+// Channels X, Y, Z, YZ | XX, XY, XZ, YY as two 4-wide vectors in a 64-byte
+// cell, one cache line (one AVX2 op each, two SSE2 ops), and ZZ in a
+// separate array. Per channel the operations and their order are those of
+// a scalar loop, so every clone gives the same bits. (Session 8: the
+// 80-byte N X Y Z | XX XY XZ YY | YZ ZZ cells straddled cache lines and
+// carried a lane the count integral made redundant. One 8-wide vector
+// instead of the two halves: GCC 12 lowers it through the stack in the
+// AVX2 clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
+typedef double Double4 __attribute__((vector_size(32)));
 typedef double Double2 __attribute__((vector_size(16), aligned(8)));
-struct Moments {
-  Double4 first;   // N, X, Y, Z
-  Double4 second;  // XX, XY, XZ, YY
-  Double2 third;   // YZ, ZZ
+struct alignas(64) MomentCell {
+  Double4 lo;  // X, Y, Z, YZ
+  Double4 hi;  // XX, XY, XZ, YY
 };
-static_assert(sizeof(Moments) == 10 * sizeof(double));
+static_assert(sizeof(MomentCell) == 64 && alignof(MomentCell) == 64);
 typedef float Float4 __attribute__((vector_size(16)));
 typedef float Float2 __attribute__((vector_size(8)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
 // An invalid point adds zeros. Beside the moments, an integer integral of
-// the valid points: a window's count (the box sum of the N lane, an exact
-// small integer) is then known from four integer loads before the double
-// box sums, so its 1 / N comes from a table instead of a division on the
-// path of every covariance, and sparse windows skip the double loads.
+// the valid points: a window's count (an exact small integer) is then known
+// from four integer loads before the double box sums, so its 1 / N comes
+// from a table instead of a division on the path of every covariance, and
+// sparse windows skip the double loads. The low lanes are the product
+// {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first moments'
+// bits are those of adding x itself), the high ones {x, x, x, y} * {x, y, z, y}.
 SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const Eigen::Vector3f* __restrict p, const Moments* __restrict above,
-    Moments* __restrict cur, const std::uint32_t* __restrict count_above,
-    std::uint32_t* __restrict count_cur) {
-  cur[0] = Moments{}, count_cur[0] = 0;
-  Double4 r0 = {}, r1 = {};
-  Double2 r2 = {};
+    int w, const Eigen::Vector3f* __restrict p, const MomentCell* __restrict above,
+    MomentCell* __restrict cur, const double* __restrict zz_above, double* __restrict zz_cur,
+    const std::uint32_t* __restrict count_above, std::uint32_t* __restrict count_cur) {
+  cur[0] = MomentCell{}, zz_cur[0] = 0.0, count_cur[0] = 0;
+  Double4 r_lo = {}, r_hi = {};
+  double r_zz = 0.0;
   std::uint32_t count_row = 0;
   for (int u = 0; u < w; ++u) {
-    const Eigen::Vector3f& q = p[u];
+    const float qx = p[u].x(), qy = p[u].y(), qz = p[u].z();
     // One non-finite x or y would poison every later sum of the integral.
-    const bool valid = Frame::IsValidPoint(q);
-    const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
-    r0 += Double4{valid ? 1.0 : 0.0, x, y, z};
-    r1 += Double4{x * x, x * y, x * z, y * y};
-    r2 += Double2{y * z, z * z};
-    cur[u + 1].first = r0 + above[u + 1].first;
-    cur[u + 1].second = r1 + above[u + 1].second;
-    cur[u + 1].third = r2 + above[u + 1].third;
+    // (Frame::IsValidPoint without the short-circuit: no branches.)
+    const bool valid =
+        (int{std::isfinite(qx)} & int{std::isfinite(qy)} & int{std::isfinite(qz)}) != 0;
+    const double x = valid ? qx : 0.0, y = valid ? qy : 0.0, z = valid ? qz : 0.0;
+    const Double4 q = {x, y, z, 1.0};
+    r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
+    r_hi += __builtin_shufflevector(q, q, 0, 0, 0, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 1);
+    r_zz += z * z;
+    cur[u + 1].lo = r_lo + above[u + 1].lo;
+    cur[u + 1].hi = r_hi + above[u + 1].hi;
+    zz_cur[u + 1] = r_zz + zz_above[u + 1];
     count_row += valid;
     count_cur[u + 1] = count_row + count_above[u + 1];
   }
@@ -90,7 +98,7 @@ SG_SIMD_CLONES void RowJumps(
 // 2 * max_half + 2 rows: the windows of output row v need integral rows
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
-// full 25 MB integral image of ten double channels. The edge mask of a
+// full 22 MB integral image of nine double channels. The edge mask of a
 // pixel row is formed right before its integral row (its jumps need that
 // row and the next), so the points are read once per frame while they are
 // in cache; the masks of the last 2 * max_half + 1 pixel rows are kept in a
@@ -103,18 +111,22 @@ class IntegralRows {
         ring_(2 * max_half + 2), mask_ring_(2 * max_half + 1) {
     const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
     // Per-thread buffers reused across frames: no allocation per call.
-    thread_local std::vector<Moments> moments;
+    thread_local std::vector<MomentCell> moments;
+    thread_local std::vector<double> zz;
     thread_local std::vector<std::uint32_t> counts;
     thread_local std::vector<std::uint8_t> masks;
     moments.resize(std::max(moments.size(), cells));
+    zz.resize(std::max(zz.size(), cells));
     counts.resize(std::max(counts.size(), cells));
     // The mask ring, then 3 rows: the right, down and up jumps of a row.
     const std::size_t w = frame.width;
     masks.assign((mask_ring_ + 3) * w, 0);
-    moments_ = moments.data(), counts_ = counts.data(), masks_ = masks.data();
+    moments_ = moments.data(), zz_ = zz.data(), counts_ = counts.data();
+    masks_ = masks.data();
     right_ = masks_ + mask_ring_ * w, down_ = right_ + w;
     up_ = down_ + w;  // up: the row above's down jumps
-    std::fill(moments_, moments_ + stride_, Moments{});  // integral row 0
+    std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
+    std::fill(zz_, zz_ + stride_, 0.0);
     std::fill(counts_, counts_ + stride_, 0);
   }
 
@@ -126,11 +138,12 @@ class IntegralRows {
       const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
       EdgeMaskRow(r - 1);
       BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, MomentRow(r - 1),
-                       MomentRow(r), CountRow(r - 1), CountRow(r));
+                       MomentRow(r), ZzRow(r - 1), ZzRow(r), CountRow(r - 1), CountRow(r));
     }
   }
   // Integral row r (must be in the ring).
-  Moments* MomentRow(int r) const { return moments_ + Offset(r); }
+  MomentCell* MomentRow(int r) const { return moments_ + Offset(r); }
+  double* ZzRow(int r) const { return zz_ + Offset(r); }
   std::uint32_t* CountRow(int r) const { return counts_ + Offset(r); }
   // The edge mask of pixel row v (one of the last 2 * max_half + 1 built).
   const std::uint8_t* MaskRow(int v) const { return Mask(v); }
@@ -156,7 +169,8 @@ class IntegralRows {
   const Frame& frame_;
   float factor_;
   int stride_, ring_, mask_ring_;
-  Moments* moments_;
+  MomentCell* moments_;
+  double* zz_;
   std::uint32_t* counts_;
   std::uint8_t *masks_, *right_, *down_, *up_;
   int built_ = 0;
@@ -169,11 +183,14 @@ struct RowWindows {
   int min_half = 1, max_half = 1;
   float radius_px_at_1m = 0;
   float noise_px2_per_m = 0;  // (k + 1/2)^2 per metre of depth; 0: off
-  // min_count[h]: a window of half-size h needs more than this many valid
-  // points, max(3, min_valid_fraction * (2h + 1)^2) (double, as compared).
-  double min_count[kMaxHalfWindowPx + 1];
-  const Moments* top[kMaxHalfWindowPx + 1];
-  const Moments* bottom[kMaxHalfWindowPx + 1];
+  // min_count[h]: a window of half-size h needs at least this many valid
+  // points, ceil(max(3, min_valid_fraction * (2h + 1)^2)) (for an integer
+  // count n, n < ceil(m) iff n < m: the double comparison's decisions).
+  std::uint32_t min_count[kMaxHalfWindowPx + 1];
+  const MomentCell* top[kMaxHalfWindowPx + 1];
+  const MomentCell* bottom[kMaxHalfWindowPx + 1];
+  const double* zz_top[kMaxHalfWindowPx + 1];
+  const double* zz_bottom[kMaxHalfWindowPx + 1];
   const std::uint32_t* count_top[kMaxHalfWindowPx + 1];
   const std::uint32_t* count_bottom[kMaxHalfWindowPx + 1];
   // inv_count[n] = 1.0 / n for n in [1, (2 max_half + 1)^2] (the same
@@ -249,25 +266,27 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
       continue;
     }
     const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-    // The valid points of the window (exactly the box sum of the N lane).
+    // The valid points of the window (exact integers).
     const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
     const std::uint32_t n = cb[u1 + 1] - cb[u0] - ct[u1 + 1] + ct[u0];
-    if (static_cast<double>(n) < g.min_count[half]) continue;
+    if (n < g.min_count[half]) continue;
     // Box sum of the window, ((d - b) - c) + a per channel.
-    const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
-                  &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
-    const Double4 m0 = ((d.first - b.first) - c.first) + a.first;
-    const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
-    const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
+    const MomentCell &a = g.top[half][u0], &b = g.top[half][u1 + 1],
+                     &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
+    const Double4 m_lo = ((d.lo - b.lo) - c.lo) + a.lo;
+    const Double4 m_hi = ((d.hi - b.hi) - c.hi) + a.hi;
+    const double *zt = g.zz_top[half], *zb = g.zz_bottom[half];
+    const double m_zz = ((zb[u1 + 1] - zt[u1 + 1]) - zb[u0]) + zt[u0];
     // The covariance (double for the subtraction, the result float), lane
-    // by lane: mean = {-, mx, my, mz}; XX, XY, XZ, YY and YZ, ZZ minus the
-    // products of the means' lanes (x*x, x*y, x*z, y*y; y*z, z*z).
-    const double inv = g.inv_count[n];  // = 1.0 / m0[0]
-    const Double4 mean = m0 * inv;
-    const Double4 c1 = m1 * inv - __builtin_shufflevector(mean, mean, 1, 1, 1, 2) *
-                                      __builtin_shufflevector(mean, mean, 1, 2, 3, 2);
-    const Double2 c2 = m2 * inv - __builtin_shufflevector(mean, mean, 2, 3) *
-                                      __builtin_shufflevector(mean, mean, 3, 3);
+    // by lane: t = {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ,
+    // YY and YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y;
+    // y*z, z*z).
+    const double inv = g.inv_count[n];  // = 1.0 / n
+    const Double4 lo = m_lo * inv, hi = m_hi * inv;
+    const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
+                                __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
+    const Double2 c2 = Double2{lo[3], m_zz * inv} - __builtin_shufflevector(lo, lo, 1, 2) *
+                                                      __builtin_shufflevector(lo, lo, 2, 2);
     // Each lane rounded to float as a scalar conversion would.
     const Float4 abcd = __builtin_convertvector(c1, Float4);
     const Float2 ef = __builtin_convertvector(c2, Float2);
@@ -297,7 +316,8 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
                           : 0.0f;
   for (int half = 0; half <= g.max_half; ++half) {
     const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
-    g.min_count[half] = std::max(3.0, options.min_valid_fraction * area);
+    g.min_count[half] =
+        static_cast<std::uint32_t>(std::ceil(std::max(3.0, options.min_valid_fraction * area)));
   }
   thread_local std::vector<double> inv_count;
   const int max_count = (2 * g.max_half + 1) * (2 * g.max_half + 1);
@@ -309,6 +329,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     for (int half = 0; half <= g.max_half; ++half) {
       const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
       g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
+      g.zz_top[half] = integral.ZzRow(v0), g.zz_bottom[half] = integral.ZzRow(v1 + 1);
       g.count_top[half] = integral.CountRow(v0);
       g.count_bottom[half] = integral.CountRow(v1 + 1);
     }
