@@ -79,19 +79,38 @@ inline std::uint8_t Jump(float zi, float zj, float factor) {
   return std::fabs(zi - zj) > factor * std::min(zi, zj);
 }
 
-// Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
-// down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
-// over the depths (stride 3 in the xyz array) so it vectorises.
-SG_SIMD_CLONES void RowJumps(
-    int w, const float* __restrict xyz, const float* __restrict below, float factor,
-    std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
-  for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);
-  right[w - 1] = 0;
+// The depths of one pixel row, contiguous (stride 3 in the xyz array), so
+// the jumps below compare contiguous floats.
+SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restrict z) {
+  for (int u = 0; u < w; ++u) z[u] = xyz[3 * u + 2];
+}
+
+// The edge mask of a pixel row of depths z: edge[u] = 1 when any of the
+// pixel's four pairs jumps, from its right and left jumps (each evaluated
+// as the pair (u, u + 1) is, so the bits are those of one right-jump row),
+// its down jump (to `below`, the next row's depths, when given; written to
+// down[u] for the next row) and `up` (the row above's down jumps). One
+// branch-free pass over contiguous arrays (session 8: the right and down
+// jumps were two passes over the strided depths and the mask a third,
+// unvectorised one).
+SG_SIMD_CLONES void MaskFromDepths(int w, const float* __restrict z, const float* __restrict below,
+                                   float factor, const std::uint8_t* __restrict up,
+                                   std::uint8_t* __restrict down,
+                                   std::uint8_t* __restrict edge) {
   if (below == nullptr) {
     for (int u = 0; u < w; ++u) down[u] = 0;
+  } else {
+    for (int u = 0; u < w; ++u) down[u] = Jump(z[u], below[u], factor);
+  }
+  if (w == 1) {
+    edge[0] = down[0] | up[0];
     return;
   }
-  for (int u = 0; u < w; ++u) down[u] = Jump(xyz[3 * u + 2], below[3 * u + 2], factor);
+  edge[0] = Jump(z[0], z[1], factor) | down[0] | up[0];
+  for (int u = 1; u + 1 < w; ++u) {
+    edge[u] = Jump(z[u], z[u + 1], factor) | Jump(z[u - 1], z[u], factor) | down[u] | up[u];
+  }
+  edge[w - 1] = Jump(z[w - 2], z[w - 1], factor) | down[w - 1] | up[w - 1];
 }
 
 // The integral rows (see BuildIntegralRow) kept in a ring of
@@ -118,13 +137,16 @@ class IntegralRows {
     moments.resize(std::max(moments.size(), cells));
     zz.resize(std::max(zz.size(), cells));
     counts.resize(std::max(counts.size(), cells));
-    // The mask ring, then 3 rows: the right, down and up jumps of a row.
+    // The mask ring, then 2 rows: the down and up jumps of a row.
     const std::size_t w = frame.width;
-    masks.assign((mask_ring_ + 3) * w, 0);
+    masks.assign((mask_ring_ + 2) * w, 0);
     moments_ = moments.data(), zz_ = zz.data(), counts_ = counts.data();
     masks_ = masks.data();
-    right_ = masks_ + mask_ring_ * w, down_ = right_ + w;
+    down_ = masks_ + mask_ring_ * w;
     up_ = down_ + w;  // up: the row above's down jumps
+    thread_local std::vector<float> depths;
+    depths.resize(2 * w);
+    z_ = depths.data(), z_below_ = z_ + w;
     std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
     std::fill(zz_, zz_ + stride_, 0.0);
     std::fill(counts_, counts_ + stride_, 0);
@@ -155,14 +177,15 @@ class IntegralRows {
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
   // The mask of pixel row v: 1 at both pixels of every 4-neighbour pair
   // across a depth discontinuity (any of the pixel's four pairs jumps).
-  // Rows must come in order (up_ holds row v - 1's down jumps).
+  // Rows must come in order (up_ holds row v - 1's down jumps, z_below_
+  // row v's depths).
   void EdgeMaskRow(int v) {
     const int w = frame_.width, h = frame_.height;
     const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    RowJumps(w, xyz, v + 1 < h ? xyz + 3 * w : nullptr, factor_, right_, down_);
-    std::uint8_t* edge = Mask(v);
-    edge[0] = right_[0] | down_[0] | up_[0];
-    for (int u = 1; u < w; ++u) edge[u] = right_[u] | right_[u - 1] | down_[u] | up_[u];
+    if (v == 0) DepthRow(w, xyz, z_below_);
+    std::swap(z_, z_below_);  // z_: row v
+    if (v + 1 < h) DepthRow(w, xyz + 3 * w, z_below_);
+    MaskFromDepths(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
     std::swap(down_, up_);
   }
 
@@ -172,7 +195,8 @@ class IntegralRows {
   MomentCell* moments_;
   double* zz_;
   std::uint32_t* counts_;
-  std::uint8_t *masks_, *right_, *down_, *up_;
+  std::uint8_t *masks_, *down_, *up_;
+  float *z_, *z_below_;  // the depths of pixel rows v and v + 1
   int built_ = 0;
 };
 

@@ -57,6 +57,24 @@ std::size_t NearEdgeFill::Source(std::size_t i) const {
   const float zi = frame_.points[i].z();
   float best_dz = factor_ * zi;
   std::size_t best = i;
+  if (u > 0 && v > 0 && u + 1 < w && v + 1 < h) {
+    // Inside the image: the same scan without bounds checks and with
+    // selects instead of branches (whether a neighbour has a normal, and
+    // whether it is the nearest in depth so far, are data-dependent:
+    // session 8 measured the branchy scan at ~3 % of the front end).
+    const std::size_t row = frame_.width;
+    const std::size_t first = i - row - 1;
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::size_t j = first + r * row + c;
+        const float dz = std::fabs(frame_.points[j].z() - zi);
+        const bool take = out_->IsValid(j) & (dz <= best_dz);
+        best_dz = take ? dz : best_dz;
+        best = take ? j : best;
+      }
+    }
+    return best;
+  }
   for (int dv = -1; dv <= 1; ++dv) {
     for (int du = -1; du <= 1; ++du) {
       const int uu = u + du, vv = v + dv;
