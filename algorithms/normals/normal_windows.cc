@@ -29,10 +29,12 @@ namespace {
 // AVX2 clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
 typedef double Double4 __attribute__((vector_size(32)));
 typedef double Double2 __attribute__((vector_size(16), aligned(8)));
+typedef double Double8 __attribute__((vector_size(64)));
 struct alignas(64) MomentCell {
   Double4 lo;  // X, Y, Z, YZ
   Double4 hi;  // XX, XY, XZ, YY
 };
+
 static_assert(sizeof(MomentCell) == 64 && alignof(MomentCell) == 64);
 typedef float Float4 __attribute__((vector_size(16)));
 typedef float Float2 __attribute__((vector_size(8)));
@@ -281,42 +283,57 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
   float* __restrict cov_ef = cov_abcd + 4 * static_cast<std::size_t>(w);
   float* __restrict has = s->has_window.data();
   const std::int32_t* __restrict halves = s->half.data();
-  for (int u = 0; u < w; ++u) {
-    has[u] = 0.0f;
+  // Run by run of equal half-sizes (most neighbours share theirs), so a
+  // run's integral rows and count bound are looked up once.
+  for (int u = 0; u < w;) {
     const int half = halves[u];
-    if (half == 0) continue;  // invalid point
-    if (half < 0) {
-      near_edge->push_back(row + u);
+    int end = u + 1;
+    while (end < w && halves[end] == half) ++end;
+    if (half <= 0) {  // 0: invalid point, < 0: no clean window
+      for (int k = u; k < end; ++k) has[k] = 0.0f;
+      if (half < 0) {
+        for (int k = u; k < end; ++k) near_edge->push_back(row + k);
+      }
+      u = end;
       continue;
     }
-    const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-    // The valid points of the window (exact integers).
-    const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
-    const std::uint32_t n = cb[u1 + 1] - cb[u0] - ct[u1 + 1] + ct[u0];
-    if (n < g.min_count[half]) continue;
-    // Box sum of the window, ((d - b) - c) + a per channel.
-    const MomentCell &a = g.top[half][u0], &b = g.top[half][u1 + 1],
-                     &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
-    const Double4 m_lo = ((d.lo - b.lo) - c.lo) + a.lo;
-    const Double4 m_hi = ((d.hi - b.hi) - c.hi) + a.hi;
+    const MomentCell *top = g.top[half], *bottom = g.bottom[half];
     const double *zt = g.zz_top[half], *zb = g.zz_bottom[half];
-    const double m_zz = ((zb[u1 + 1] - zt[u1 + 1]) - zb[u0]) + zt[u0];
-    // The covariance (double for the subtraction, the result float), lane
-    // by lane: t = {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ,
-    // YY and YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y;
-    // y*z, z*z).
-    const double inv = g.inv_count[n];  // = 1.0 / n
-    const Double4 lo = m_lo * inv, hi = m_hi * inv;
-    const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
-                                __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
-    const Double2 c2 = Double2{lo[3], m_zz * inv} - __builtin_shufflevector(lo, lo, 1, 2) *
-                                                      __builtin_shufflevector(lo, lo, 2, 2);
-    // Each lane rounded to float as a scalar conversion would.
-    const Float4 abcd = __builtin_convertvector(c1, Float4);
-    const Float2 ef = __builtin_convertvector(c2, Float2);
-    std::memcpy(cov_abcd + 4 * u, &abcd, sizeof(abcd));
-    std::memcpy(cov_ef + 2 * u, &ef, sizeof(ef));
-    has[u] = 1.0f;
+    const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
+    const std::uint32_t min_count = g.min_count[half];
+    for (; u < end; ++u) {
+      has[u] = 0.0f;
+      const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half) + 1;
+      // The valid points of the window (exact integers).
+      const std::uint32_t n = cb[u1] - cb[u0] - ct[u1] + ct[u0];
+      if (n < min_count) continue;
+      // Box sum of the window, ((d - b) - c) + a per channel.
+      // (A whole cell as one vector: one load and one op per step in the
+      // AVX-512 clone; GCC splits it into the two halves in the others.)
+      Double8 a, b, c, d;
+      std::memcpy(&a, top + u0, sizeof(a)), std::memcpy(&b, top + u1, sizeof(b));
+      std::memcpy(&c, bottom + u0, sizeof(c)), std::memcpy(&d, bottom + u1, sizeof(d));
+      const Double8 m = ((d - b) - c) + a;
+      const Double4 m_lo = __builtin_shufflevector(m, m, 0, 1, 2, 3);
+      const Double4 m_hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
+      const double m_zz = ((zb[u1] - zt[u1]) - zb[u0]) + zt[u0];
+      // The covariance (double for the subtraction, the result float),
+      // lane by lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY,
+      // XZ, YY and YZ, ZZ minus the products of the means (x*x, x*y, x*z,
+      // y*y; y*z, z*z).
+      const double inv = g.inv_count[n];  // = 1.0 / n
+      const Double4 lo = m_lo * inv, hi = m_hi * inv;
+      const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
+                                  __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
+      const Double2 c2 = Double2{lo[3], m_zz * inv} - __builtin_shufflevector(lo, lo, 1, 2) *
+                                                        __builtin_shufflevector(lo, lo, 2, 2);
+      // Each lane rounded to float as a scalar conversion would.
+      const Float4 abcd = __builtin_convertvector(c1, Float4);
+      const Float2 ef = __builtin_convertvector(c2, Float2);
+      std::memcpy(cov_abcd + 4 * u, &abcd, sizeof(abcd));
+      std::memcpy(cov_ef + 2 * u, &ef, sizeof(ef));
+      has[u] = 1.0f;
+    }
   }
 }
 
