@@ -49,29 +49,44 @@ typedef float Float2 __attribute__((vector_size(8)));
 // {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first moments'
 // bits are those of adding x itself), the high ones {x, x, x, y} * {x, y, z, y}.
 SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const Eigen::Vector3f* __restrict p, const MomentCell* __restrict above,
-    MomentCell* __restrict cur, const double* __restrict zz_above, double* __restrict zz_cur,
+    int w, const double* __restrict points4, const std::uint32_t* __restrict valid,
+    const MomentCell* __restrict above, MomentCell* __restrict cur,
+    const double* __restrict zz_above, double* __restrict zz_cur,
     const std::uint32_t* __restrict count_above, std::uint32_t* __restrict count_cur) {
   cur[0] = MomentCell{}, zz_cur[0] = 0.0, count_cur[0] = 0;
   Double4 r_lo = {}, r_hi = {};
   double r_zz = 0.0;
   std::uint32_t count_row = 0;
   for (int u = 0; u < w; ++u) {
-    const float qx = p[u].x(), qy = p[u].y(), qz = p[u].z();
-    // One non-finite x or y would poison every later sum of the integral.
-    // (Frame::IsValidPoint without the short-circuit: no branches.)
-    const bool valid =
-        (int{std::isfinite(qx)} & int{std::isfinite(qy)} & int{std::isfinite(qz)}) != 0;
-    const double x = valid ? qx : 0.0, y = valid ? qy : 0.0, z = valid ? qz : 0.0;
-    const Double4 q = {x, y, z, 1.0};
+    Double4 q;
+    std::memcpy(&q, points4 + 4 * u, sizeof(q));
     r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
     r_hi += __builtin_shufflevector(q, q, 0, 0, 0, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 1);
-    r_zz += z * z;
+    r_zz += q[2] * q[2];
     cur[u + 1].lo = r_lo + above[u + 1].lo;
     cur[u + 1].hi = r_hi + above[u + 1].hi;
     zz_cur[u + 1] = r_zz + zz_above[u + 1];
-    count_row += valid;
+    count_row += valid[u];
     count_cur[u + 1] = count_row + count_above[u + 1];
+  }
+}
+
+// The points of a pixel row for BuildIntegralRow, in a pass vectorised
+// across pixels: {x, y, z, 1} in double for a valid point, zeros for an
+// invalid one (one non-finite x or y would poison every later sum of the
+// integral), and valid[u] 0 / 1 (Frame::IsValidPoint without the
+// short-circuit). (Session 8: per pixel inside BuildIntegralRow's scalar
+// loop, the checks and conversions were half of its instructions.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4,
+                             std::uint32_t* __restrict valid) {
+  for (int u = 0; u < w; ++u) {
+    const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
+    const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
+    points4[4 * u] = ok != 0 ? x : 0.0;
+    points4[4 * u + 1] = ok != 0 ? y : 0.0;
+    points4[4 * u + 2] = ok != 0 ? z : 0.0;
+    points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
+    valid[u] = static_cast<std::uint32_t>(ok);
   }
 }
 
@@ -149,6 +164,10 @@ class IntegralRows {
     thread_local std::vector<float> depths;
     depths.resize(2 * w);
     z_ = depths.data(), z_below_ = z_ + w;
+    thread_local std::vector<double> points4;
+    thread_local std::vector<std::uint32_t> valid;
+    points4.resize(4 * w), valid.resize(w);
+    points4_ = points4.data(), valid_ = valid.data();
     std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
     std::fill(zz_, zz_ + stride_, 0.0);
     std::fill(counts_, counts_ + stride_, 0);
@@ -161,8 +180,9 @@ class IntegralRows {
       const int r = built_ + 1;
       const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
       EdgeMaskRow(r - 1);
-      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, MomentRow(r - 1),
-                       MomentRow(r), ZzRow(r - 1), ZzRow(r), CountRow(r - 1), CountRow(r));
+      PointRow(frame_.width, frame_.points[pixel0].data(), points4_, valid_);
+      BuildIntegralRow(frame_.width, points4_, valid_, MomentRow(r - 1), MomentRow(r),
+                       ZzRow(r - 1), ZzRow(r), CountRow(r - 1), CountRow(r));
     }
   }
   // Integral row r (must be in the ring).
@@ -199,6 +219,8 @@ class IntegralRows {
   std::uint32_t* counts_;
   std::uint8_t *masks_, *down_, *up_;
   float *z_, *z_below_;  // the depths of pixel rows v and v + 1
+  double* points4_;      // PointRow's output for the row being integrated
+  std::uint32_t* valid_;
   int built_ = 0;
 };
 
