@@ -290,6 +290,53 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
   }
 }
 
+// The integral rows of one run of pixels with the same half-size, and
+// the row's covariance scratch.
+struct RunWindows {
+  const MomentCell *top, *bottom;
+  const double *zz_top, *zz_bottom;
+  const std::uint32_t *count_top, *count_bottom;
+  std::uint32_t min_count;
+  const double* inv_count;
+  float *cov_abcd, *cov_ef, *has;
+};
+
+// The window of pixel u over columns [u0, u1) of the run's rows: when it
+// holds enough valid points, its moments and their covariance into the
+// scratch and has[u] = 1 (0 otherwise). Inlined into WindowSums' loops,
+// so each loop's column arithmetic is simplified on its own.
+__attribute__((always_inline)) inline void Window(const RunWindows& r, int u, int u0, int u1) {
+  r.has[u] = 0.0f;
+  // The valid points of the window (exact integers).
+  const std::uint32_t n = r.count_bottom[u1] - r.count_bottom[u0] - r.count_top[u1] +
+                          r.count_top[u0];
+  if (n < r.min_count) return;
+  // Box sum of the window, ((d - b) - c) + a per channel (a whole cell as
+  // one vector: one load and one op per step in the AVX-512 clone; GCC
+  // splits it into the two halves in the others).
+  Double8 a, b, c, d;
+  std::memcpy(&a, r.top + u0, sizeof(a)), std::memcpy(&b, r.top + u1, sizeof(b));
+  std::memcpy(&c, r.bottom + u0, sizeof(c)), std::memcpy(&d, r.bottom + u1, sizeof(d));
+  const Double8 m = ((d - b) - c) + a;
+  const double m_zz = ((r.zz_bottom[u1] - r.zz_top[u1]) - r.zz_bottom[u0]) + r.zz_top[u0];
+  // The covariance (double for the subtraction, the result float), lane by
+  // lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ, YY and
+  // YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y; y*z, z*z).
+  const double inv = r.inv_count[n];  // = 1.0 / n
+  const Double4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3) * inv;
+  const Double4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7) * inv;
+  const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
+                              __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
+  const Double2 c2 = Double2{lo[3], m_zz * inv} -
+                     __builtin_shufflevector(lo, lo, 1, 2) * __builtin_shufflevector(lo, lo, 2, 2);
+  // Each lane rounded to float as a scalar conversion would.
+  const Float4 abcd = __builtin_convertvector(c1, Float4);
+  const Float2 ef = __builtin_convertvector(c2, Float2);
+  std::memcpy(r.cov_abcd + 4 * u, &abcd, sizeof(abcd));
+  std::memcpy(r.cov_ef + 2 * u, &ef, sizeof(ef));
+  r.has[u] = 1.0f;
+}
+
 // Pass 1 of an output row (scalar: each pixel has its own window): for a
 // pixel with a clean window (the half-size of pass 0 limited by the edge
 // distances, LimitHalvesByEdges) and enough valid points, the moments of
@@ -297,65 +344,39 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 // (only for pixels with a window; pass 2 masks the stale values of the
 // others with has_window). Pixels with no clean window at the smallest half-size
 // are appended to `near_edge` (raster order; their normal is NaN until
-// NearEdgeFill copies one from a neighbour).
+// NearEdgeFill copies one from a neighbour). Run by run of equal
+// half-sizes (most neighbours share theirs): a run's integral rows are
+// looked up once, and the windows clear of the row's ends need no clamps
+// (session 8: 75 -> 50 instructions per window in the AVX2 clone).
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
                                std::vector<std::size_t>* near_edge) {
   const int w = g.width;
-  float* __restrict cov_abcd = s->cov.data();
-  float* __restrict cov_ef = cov_abcd + 4 * static_cast<std::size_t>(w);
-  float* __restrict has = s->has_window.data();
+  RunWindows r;
+  r.cov_abcd = s->cov.data(), r.cov_ef = r.cov_abcd + 4 * static_cast<std::size_t>(w);
+  r.has = s->has_window.data(), r.inv_count = g.inv_count;
   const std::int32_t* __restrict halves = s->half.data();
-  // Run by run of equal half-sizes (most neighbours share theirs), so a
-  // run's integral rows and count bound are looked up once.
   for (int u = 0; u < w;) {
     const int half = halves[u];
     int end = u + 1;
     while (end < w && halves[end] == half) ++end;
     if (half <= 0) {  // 0: invalid point, < 0: no clean window
-      for (int k = u; k < end; ++k) has[k] = 0.0f;
+      for (int k = u; k < end; ++k) r.has[k] = 0.0f;
       if (half < 0) {
         for (int k = u; k < end; ++k) near_edge->push_back(row + k);
       }
       u = end;
       continue;
     }
-    const MomentCell *top = g.top[half], *bottom = g.bottom[half];
-    const double *zt = g.zz_top[half], *zb = g.zz_bottom[half];
-    const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
-    const std::uint32_t min_count = g.min_count[half];
-    for (; u < end; ++u) {
-      has[u] = 0.0f;
-      const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half) + 1;
-      // The valid points of the window (exact integers).
-      const std::uint32_t n = cb[u1] - cb[u0] - ct[u1] + ct[u0];
-      if (n < min_count) continue;
-      // Box sum of the window, ((d - b) - c) + a per channel.
-      // (A whole cell as one vector: one load and one op per step in the
-      // AVX-512 clone; GCC splits it into the two halves in the others.)
-      Double8 a, b, c, d;
-      std::memcpy(&a, top + u0, sizeof(a)), std::memcpy(&b, top + u1, sizeof(b));
-      std::memcpy(&c, bottom + u0, sizeof(c)), std::memcpy(&d, bottom + u1, sizeof(d));
-      const Double8 m = ((d - b) - c) + a;
-      const Double4 m_lo = __builtin_shufflevector(m, m, 0, 1, 2, 3);
-      const Double4 m_hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
-      const double m_zz = ((zb[u1] - zt[u1]) - zb[u0]) + zt[u0];
-      // The covariance (double for the subtraction, the result float),
-      // lane by lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY,
-      // XZ, YY and YZ, ZZ minus the products of the means (x*x, x*y, x*z,
-      // y*y; y*z, z*z).
-      const double inv = g.inv_count[n];  // = 1.0 / n
-      const Double4 lo = m_lo * inv, hi = m_hi * inv;
-      const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
-                                  __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
-      const Double2 c2 = Double2{lo[3], m_zz * inv} - __builtin_shufflevector(lo, lo, 1, 2) *
-                                                        __builtin_shufflevector(lo, lo, 2, 2);
-      // Each lane rounded to float as a scalar conversion would.
-      const Float4 abcd = __builtin_convertvector(c1, Float4);
-      const Float2 ef = __builtin_convertvector(c2, Float2);
-      std::memcpy(cov_abcd + 4 * u, &abcd, sizeof(abcd));
-      std::memcpy(cov_ef + 2 * u, &ef, sizeof(ef));
-      has[u] = 1.0f;
-    }
+    r.top = g.top[half], r.bottom = g.bottom[half];
+    r.zz_top = g.zz_top[half], r.zz_bottom = g.zz_bottom[half];
+    r.count_top = g.count_top[half], r.count_bottom = g.count_bottom[half];
+    r.min_count = g.min_count[half];
+    // Columns [u - half, u + half + 1) clamped to [0, w) at the row's ends.
+    const int inner_begin = std::min(end, std::max(u, half));
+    const int inner_end = std::max(inner_begin, std::min(end, w - half));
+    for (; u < inner_begin; ++u) Window(r, u, 0, std::min(w, u + half + 1));
+    for (; u < inner_end; ++u) Window(r, u, u - half, u + half + 1);
+    for (; u < end; ++u) Window(r, u, std::max(0, u - half), w);
   }
 }
 

@@ -231,6 +231,36 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
   ExpectSameBits(ours, PlainNormals(frame, adaptive));
 }
 
+// Frames narrower than a window (both column clamps of one window, a one-
+// pixel-wide mask row) and windows clipped by a row's ends on either side.
+TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
+  synth::TestSceneOptions scene;
+  scene.width = 160, scene.height = 120;
+  scene.intrinsics = {131.25f, 131.25f, 79.5f, 59.5f};
+  scene.sensor_model = synth::SensorModelOptions();
+  scene.seed = 5;
+  const Frame full = synth::MakeSmallBoxOnBox(scene);
+  NormalOptions wide;
+  wide.min_half_window_px = 1, wide.max_half_window_px = 9;
+  wide.support_radius_m = 0.03f;
+  for (const int crop_w : {1, 2, 5, 12, 23}) {
+    Frame crop;
+    crop.width = crop_w, crop.height = full.height, crop.intrinsics = full.intrinsics;
+    for (int v = 0; v < full.height; ++v) {
+      for (int u = 0; u < crop_w; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * full.width + 60 + u;
+        crop.points.push_back(full.points[i]), crop.colors.push_back(full.colors[i]);
+      }
+    }
+    for (const NormalOptions& o : {NormalOptions{}, wide}) {
+      NormalImage ours;
+      ASSERT_TRUE(EstimateOrganizedNormals(crop, o, &ours).ok()) << crop_w;
+      if (crop_w >= 5) EXPECT_GT(ours.CountValid(), crop.size() / 4) << crop_w;
+      ExpectSameBits(ours, PlainNormals(crop, o));
+    }
+  }
+}
+
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnARealFrame) {
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
