@@ -64,6 +64,17 @@ class NearEdgeFill {
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
                         NearEdgeFill* fill);
 
+// The depths of a pixel row of `w` points (xyz, stride 3) into z.
+void DepthsOfRow(int w, const float* xyz, float* z);
+
+// The edge mask of a pixel row of depths z: edge[u] = 1 where any of the
+// pixel's four 4-neighbour pairs is a depth discontinuity (|zi - zj| >
+// factor * min(zi, zj)). `below`: the next row's depths (nullptr for the
+// last row), whose jumps are written to down[u]; `up`: the row above's
+// down jumps (zeros for the first row) (normal_edge_distance.cc).
+void EdgeMaskOfRow(int w, const float* z, const float* below, float factor,
+                   const std::uint8_t* up, std::uint8_t* down, std::uint8_t* edge);
+
 // dist[u] = the chessboard distance from pixel (u, v) of an output row to
 // the nearest depth-discontinuity pixel, capped at max_half + 1 (so a window
 // of half-size h around it holds no such pixel iff h < dist[u]).

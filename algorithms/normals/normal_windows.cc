@@ -14,71 +14,68 @@
 namespace sg::normals_detail {
 namespace {
 
-// First and second moments of the valid points of a region. Sums are
-// double: over a 640x480 frame, float loses the millimetre differences the
-// covariance of a small window depends on (the integral of x^2 reaches
-// ~1e3 m^2 while a window's scatter is ~1e-6 m^2). The count of valid
-// points is an integer integral of its own (exact, so no N lane).
-// Channels X, Y, Z, YZ | XX, XY, XZ, YY as two 4-wide vectors in a 64-byte
-// cell, one cache line (one AVX2 op each, two SSE2 ops), and ZZ in a
-// separate array. Per channel the operations and their order are those of
-// a scalar loop, so every clone gives the same bits. (Session 8: the
-// 80-byte N X Y Z | XX XY XZ YY | YZ ZZ cells straddled cache lines and
-// carried a lane the count integral made redundant. One 8-wide vector
-// instead of the two halves: GCC 12 lowers it through the stack in the
-// AVX2 clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
+// Zeroth, first and second moments of the valid points of a region. Sums
+// are double: over a 640x480 frame, float loses the millimetre differences
+// the covariance of a small window depends on (the integral of x^2 reaches
+// ~1e3 m^2 while a window's scatter is ~1e-6 m^2). Per cell (integral
+// column) X, Y, Z, YZ | XX, XY, XZ, YY as two 4-wide vectors in 64 bytes,
+// one cache line (one AVX2 op each, two SSE2 ops), and ZZ, N in a 16-byte
+// side cell of a separate array, so a window's count (N: small integers,
+// exact in double) is known from its four side cells before the moments
+// are loaded. Per channel the operations and their order are those of a
+// scalar loop, so every clone gives the same bits. (Session 8: the 80-byte
+// N X Y Z | XX XY XZ YY | YZ ZZ cells straddled cache lines, and session 7
+// kept an integer count integral beside them. One 8-wide vector instead of
+// the two halves: GCC 12 lowers its shuffles through the stack in the AVX2
+// clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
+typedef double Double8 __attribute__((vector_size(64)));
 typedef double Double4 __attribute__((vector_size(32)));
 typedef double Double2 __attribute__((vector_size(16), aligned(8)));
-typedef double Double8 __attribute__((vector_size(64)));
 struct alignas(64) MomentCell {
   Double4 lo;  // X, Y, Z, YZ
   Double4 hi;  // XX, XY, XZ, YY
 };
-
 static_assert(sizeof(MomentCell) == 64 && alignof(MomentCell) == 64);
+typedef double SideVector __attribute__((vector_size(16)));
+struct alignas(16) SideCell {
+  SideVector v;  // ZZ, N
+};
 typedef float Float4 __attribute__((vector_size(16)));
 typedef float Float2 __attribute__((vector_size(8)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
-// pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
-// An invalid point adds zeros. Beside the moments, an integer integral of
-// the valid points: a window's count (an exact small integer) is then known
-// from four integer loads before the double box sums, so its 1 / N comes
-// from a table instead of a division on the path of every covariance, and
-// sparse windows skip the double loads. The low lanes are the product
-// {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first moments'
-// bits are those of adding x itself), the high ones {x, x, x, y} * {x, y, z, y}.
-SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const double* __restrict points4, const std::uint32_t* __restrict valid,
-    const MomentCell* __restrict above, MomentCell* __restrict cur,
-    const double* __restrict zz_above, double* __restrict zz_cur,
-    const std::uint32_t* __restrict count_above, std::uint32_t* __restrict count_cur) {
-  cur[0] = MomentCell{}, zz_cur[0] = 0.0, count_cur[0] = 0;
+// pixel row r - 1 (PointRow's {x, y, z, 1} per pixel, zeros where invalid)
+// and integral row r - 1; index 0 of both rows is zero. The low lanes are
+// the product {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first
+// moments' bits are those of adding x itself), the high ones
+// {x, x, x, y} * {x, y, z, y}, the side cell's {z, 1} * {z, 1} (or zeros).
+SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
+                                     const MomentCell* __restrict above,
+                                     MomentCell* __restrict cur,
+                                     const SideCell* __restrict side_above,
+                                     SideCell* __restrict side_cur) {
+  cur[0] = MomentCell{}, side_cur[0] = SideCell{};
   Double4 r_lo = {}, r_hi = {};
-  double r_zz = 0.0;
-  std::uint32_t count_row = 0;
+  SideVector r_side = {};
   for (int u = 0; u < w; ++u) {
     Double4 q;
     std::memcpy(&q, points4 + 4 * u, sizeof(q));
     r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
     r_hi += __builtin_shufflevector(q, q, 0, 0, 0, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 1);
-    r_zz += q[2] * q[2];
+    r_side += __builtin_shufflevector(q, q, 2, 3) * SideVector{q[2], 1.0};  // z * z, valid
     cur[u + 1].lo = r_lo + above[u + 1].lo;
     cur[u + 1].hi = r_hi + above[u + 1].hi;
-    zz_cur[u + 1] = r_zz + zz_above[u + 1];
-    count_row += valid[u];
-    count_cur[u + 1] = count_row + count_above[u + 1];
+    side_cur[u + 1].v = r_side + side_above[u + 1].v;
   }
 }
 
 // The points of a pixel row for BuildIntegralRow, in a pass vectorised
 // across pixels: {x, y, z, 1} in double for a valid point, zeros for an
 // invalid one (one non-finite x or y would poison every later sum of the
-// integral), and valid[u] 0 / 1 (Frame::IsValidPoint without the
-// short-circuit). (Session 8: per pixel inside BuildIntegralRow's scalar
-// loop, the checks and conversions were half of its instructions.)
-SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4,
-                             std::uint32_t* __restrict valid) {
+// integral; Frame::IsValidPoint without the short-circuit). (Session 8:
+// inside BuildIntegralRow's scalar loop, the checks and conversions were
+// half of its instructions.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4) {
   for (int u = 0; u < w; ++u) {
     const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
     const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
@@ -86,48 +83,7 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
     points4[4 * u + 1] = ok != 0 ? y : 0.0;
     points4[4 * u + 2] = ok != 0 ? z : 0.0;
     points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
-    valid[u] = static_cast<std::uint32_t>(ok);
   }
-}
-
-// 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
-// discontinuity; false when either depth is NaN (the comparison fails).
-inline std::uint8_t Jump(float zi, float zj, float factor) {
-  return std::fabs(zi - zj) > factor * std::min(zi, zj);
-}
-
-// The depths of one pixel row, contiguous (stride 3 in the xyz array), so
-// the jumps below compare contiguous floats.
-SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restrict z) {
-  for (int u = 0; u < w; ++u) z[u] = xyz[3 * u + 2];
-}
-
-// The edge mask of a pixel row of depths z: edge[u] = 1 when any of the
-// pixel's four pairs jumps, from its right and left jumps (each evaluated
-// as the pair (u, u + 1) is, so the bits are those of one right-jump row),
-// its down jump (to `below`, the next row's depths, when given; written to
-// down[u] for the next row) and `up` (the row above's down jumps). One
-// branch-free pass over contiguous arrays (session 8: the right and down
-// jumps were two passes over the strided depths and the mask a third,
-// unvectorised one).
-SG_SIMD_CLONES void MaskFromDepths(int w, const float* __restrict z, const float* __restrict below,
-                                   float factor, const std::uint8_t* __restrict up,
-                                   std::uint8_t* __restrict down,
-                                   std::uint8_t* __restrict edge) {
-  if (below == nullptr) {
-    for (int u = 0; u < w; ++u) down[u] = 0;
-  } else {
-    for (int u = 0; u < w; ++u) down[u] = Jump(z[u], below[u], factor);
-  }
-  if (w == 1) {
-    edge[0] = down[0] | up[0];
-    return;
-  }
-  edge[0] = Jump(z[0], z[1], factor) | down[0] | up[0];
-  for (int u = 1; u + 1 < w; ++u) {
-    edge[u] = Jump(z[u], z[u + 1], factor) | Jump(z[u - 1], z[u], factor) | down[u] | up[u];
-  }
-  edge[w - 1] = Jump(z[w - 2], z[w - 1], factor) | down[w - 1] | up[w - 1];
 }
 
 // The integral rows (see BuildIntegralRow) kept in a ring of
@@ -148,16 +104,14 @@ class IntegralRows {
     const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
     // Per-thread buffers reused across frames: no allocation per call.
     thread_local std::vector<MomentCell> moments;
-    thread_local std::vector<double> zz;
-    thread_local std::vector<std::uint32_t> counts;
+    thread_local std::vector<SideCell> sides;
     thread_local std::vector<std::uint8_t> masks;
     moments.resize(std::max(moments.size(), cells));
-    zz.resize(std::max(zz.size(), cells));
-    counts.resize(std::max(counts.size(), cells));
+    sides.resize(std::max(sides.size(), cells));
     // The mask ring, then 2 rows: the down and up jumps of a row.
     const std::size_t w = frame.width;
     masks.assign((mask_ring_ + 2) * w, 0);
-    moments_ = moments.data(), zz_ = zz.data(), counts_ = counts.data();
+    moments_ = moments.data(), sides_ = sides.data();
     masks_ = masks.data();
     down_ = masks_ + mask_ring_ * w;
     up_ = down_ + w;  // up: the row above's down jumps
@@ -165,12 +119,10 @@ class IntegralRows {
     depths.resize(2 * w);
     z_ = depths.data(), z_below_ = z_ + w;
     thread_local std::vector<double> points4;
-    thread_local std::vector<std::uint32_t> valid;
-    points4.resize(4 * w), valid.resize(w);
-    points4_ = points4.data(), valid_ = valid.data();
+    points4.resize(4 * w);
+    points4_ = points4.data();
     std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
-    std::fill(zz_, zz_ + stride_, 0.0);
-    std::fill(counts_, counts_ + stride_, 0);
+    std::fill(sides_, sides_ + stride_, SideCell{});
   }
 
   // Builds integral rows up to `row` (inclusive, <= height), and the edge
@@ -180,15 +132,14 @@ class IntegralRows {
       const int r = built_ + 1;
       const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
       EdgeMaskRow(r - 1);
-      PointRow(frame_.width, frame_.points[pixel0].data(), points4_, valid_);
-      BuildIntegralRow(frame_.width, points4_, valid_, MomentRow(r - 1), MomentRow(r),
-                       ZzRow(r - 1), ZzRow(r), CountRow(r - 1), CountRow(r));
+      PointRow(frame_.width, frame_.points[pixel0].data(), points4_);
+      BuildIntegralRow(frame_.width, points4_, MomentRow(r - 1), MomentRow(r),
+                       SideRow(r - 1), SideRow(r));
     }
   }
   // Integral row r (must be in the ring).
   MomentCell* MomentRow(int r) const { return moments_ + Offset(r); }
-  double* ZzRow(int r) const { return zz_ + Offset(r); }
-  std::uint32_t* CountRow(int r) const { return counts_ + Offset(r); }
+  SideCell* SideRow(int r) const { return sides_ + Offset(r); }
   // The edge mask of pixel row v (one of the last 2 * max_half + 1 built).
   const std::uint8_t* MaskRow(int v) const { return Mask(v); }
 
@@ -204,10 +155,10 @@ class IntegralRows {
   void EdgeMaskRow(int v) {
     const int w = frame_.width, h = frame_.height;
     const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    if (v == 0) DepthRow(w, xyz, z_below_);
+    if (v == 0) DepthsOfRow(w, xyz, z_below_);
     std::swap(z_, z_below_);  // z_: row v
-    if (v + 1 < h) DepthRow(w, xyz + 3 * w, z_below_);
-    MaskFromDepths(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
+    if (v + 1 < h) DepthsOfRow(w, xyz + 3 * w, z_below_);
+    EdgeMaskOfRow(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
     std::swap(down_, up_);
   }
 
@@ -215,12 +166,10 @@ class IntegralRows {
   float factor_;
   int stride_, ring_, mask_ring_;
   MomentCell* moments_;
-  double* zz_;
-  std::uint32_t* counts_;
+  SideCell* sides_;
   std::uint8_t *masks_, *down_, *up_;
   float *z_, *z_below_;  // the depths of pixel rows v and v + 1
   double* points4_;      // PointRow's output for the row being integrated
-  std::uint32_t* valid_;
   int built_ = 0;
 };
 
@@ -231,16 +180,13 @@ struct RowWindows {
   int min_half = 1, max_half = 1;
   float radius_px_at_1m = 0;
   float noise_px2_per_m = 0;  // (k + 1/2)^2 per metre of depth; 0: off
-  // min_count[h]: a window of half-size h needs at least this many valid
-  // points, ceil(max(3, min_valid_fraction * (2h + 1)^2)) (for an integer
-  // count n, n < ceil(m) iff n < m: the double comparison's decisions).
-  std::uint32_t min_count[kMaxHalfWindowPx + 1];
+  // min_count[h]: a window of half-size h needs more than this many valid
+  // points, max(3, min_valid_fraction * (2h + 1)^2) (double, as compared).
+  double min_count[kMaxHalfWindowPx + 1];
   const MomentCell* top[kMaxHalfWindowPx + 1];
   const MomentCell* bottom[kMaxHalfWindowPx + 1];
-  const double* zz_top[kMaxHalfWindowPx + 1];
-  const double* zz_bottom[kMaxHalfWindowPx + 1];
-  const std::uint32_t* count_top[kMaxHalfWindowPx + 1];
-  const std::uint32_t* count_bottom[kMaxHalfWindowPx + 1];
+  const SideCell* side_top[kMaxHalfWindowPx + 1];
+  const SideCell* side_bottom[kMaxHalfWindowPx + 1];
   // inv_count[n] = 1.0 / n for n in [1, (2 max_half + 1)^2] (the same
   // correctly rounded division as per window).
   const double* inv_count = nullptr;
@@ -294,9 +240,8 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 // the row's covariance scratch.
 struct RunWindows {
   const MomentCell *top, *bottom;
-  const double *zz_top, *zz_bottom;
-  const std::uint32_t *count_top, *count_bottom;
-  std::uint32_t min_count;
+  const SideCell *side_top, *side_bottom;
+  double min_count;
   const double* inv_count;
   float *cov_abcd, *cov_ef, *has;
 };
@@ -307,10 +252,11 @@ struct RunWindows {
 // so each loop's column arithmetic is simplified on its own.
 __attribute__((always_inline)) inline void Window(const RunWindows& r, int u, int u0, int u1) {
   r.has[u] = 0.0f;
-  // The valid points of the window (exact integers).
-  const std::uint32_t n = r.count_bottom[u1] - r.count_bottom[u0] - r.count_top[u1] +
-                          r.count_top[u0];
-  if (n < r.min_count) return;
+  // ZZ and the count of valid points of the window (an exact integer).
+  const SideVector side = ((r.side_bottom[u1].v - r.side_top[u1].v) - r.side_bottom[u0].v) +
+                          r.side_top[u0].v;
+  if (side[1] < r.min_count) return;
+  const int n = static_cast<int>(side[1]);
   // Box sum of the window, ((d - b) - c) + a per channel (a whole cell as
   // one vector: one load and one op per step in the AVX-512 clone; GCC
   // splits it into the two halves in the others).
@@ -318,7 +264,7 @@ __attribute__((always_inline)) inline void Window(const RunWindows& r, int u, in
   std::memcpy(&a, r.top + u0, sizeof(a)), std::memcpy(&b, r.top + u1, sizeof(b));
   std::memcpy(&c, r.bottom + u0, sizeof(c)), std::memcpy(&d, r.bottom + u1, sizeof(d));
   const Double8 m = ((d - b) - c) + a;
-  const double m_zz = ((r.zz_bottom[u1] - r.zz_top[u1]) - r.zz_bottom[u0]) + r.zz_top[u0];
+  const double m_zz = side[0];
   // The covariance (double for the subtraction, the result float), lane by
   // lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ, YY and
   // YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y; y*z, z*z).
@@ -368,8 +314,7 @@ SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch*
       continue;
     }
     r.top = g.top[half], r.bottom = g.bottom[half];
-    r.zz_top = g.zz_top[half], r.zz_bottom = g.zz_bottom[half];
-    r.count_top = g.count_top[half], r.count_bottom = g.count_bottom[half];
+    r.side_top = g.side_top[half], r.side_bottom = g.side_bottom[half];
     r.min_count = g.min_count[half];
     // Columns [u - half, u + half + 1) clamped to [0, w) at the row's ends.
     const int inner_begin = std::min(end, std::max(u, half));
@@ -400,8 +345,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
                           : 0.0f;
   for (int half = 0; half <= g.max_half; ++half) {
     const double area = static_cast<double>(2 * half + 1) * (2 * half + 1);
-    g.min_count[half] =
-        static_cast<std::uint32_t>(std::ceil(std::max(3.0, options.min_valid_fraction * area)));
+    g.min_count[half] = std::max(3.0, options.min_valid_fraction * area);
   }
   thread_local std::vector<double> inv_count;
   const int max_count = (2 * g.max_half + 1) * (2 * g.max_half + 1);
@@ -413,9 +357,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     for (int half = 0; half <= g.max_half; ++half) {
       const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
       g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
-      g.zz_top[half] = integral.ZzRow(v0), g.zz_bottom[half] = integral.ZzRow(v1 + 1);
-      g.count_top[half] = integral.CountRow(v0);
-      g.count_bottom[half] = integral.CountRow(v1 + 1);
+      g.side_top[half] = integral.SideRow(v0), g.side_bottom[half] = integral.SideRow(v1 + 1);
     }
     const std::uint8_t* mask_rows[2 * kMaxHalfWindowPx + 1];
     for (int k = 0; k <= 2 * g.max_half; ++k) {

@@ -255,7 +255,9 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
     for (const NormalOptions& o : {NormalOptions{}, wide}) {
       NormalImage ours;
       ASSERT_TRUE(EstimateOrganizedNormals(crop, o, &ours).ok()) << crop_w;
-      if (crop_w >= 5) EXPECT_GT(ours.CountValid(), crop.size() / 4) << crop_w;
+      if (crop_w >= 5) {
+        EXPECT_GT(ours.CountValid(), crop.size() / 4) << crop_w;
+      }
       ExpectSameBits(ours, PlainNormals(crop, o));
     }
   }
