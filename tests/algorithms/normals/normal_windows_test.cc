@@ -232,7 +232,8 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
 }
 
 // Frames narrower than a window (both column clamps of one window, a one-
-// pixel-wide mask row) and windows clipped by a row's ends on either side.
+// pixel-wide mask row), windows clipped by a row's ends on either side, and
+// an odd number of rows.
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
   synth::TestSceneOptions scene;
   scene.width = 160, scene.height = 120;
@@ -245,8 +246,10 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
   wide.support_radius_m = 0.03f;
   for (const int crop_w : {1, 2, 5, 12, 23}) {
     Frame crop;
-    crop.width = crop_w, crop.height = full.height, crop.intrinsics = full.intrinsics;
-    for (int v = 0; v < full.height; ++v) {
+    // An odd height: the last integral row is built alone (rows are built
+    // in pairs).
+    crop.width = crop_w, crop.height = full.height - 1, crop.intrinsics = full.intrinsics;
+    for (int v = 0; v < crop.height; ++v) {
       for (int u = 0; u < crop_w; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * full.width + 60 + u;
         crop.points.push_back(full.points[i]), crop.colors.push_back(full.colors[i]);
