@@ -1,8 +1,9 @@
 // The depth discontinuities of EstimateOrganizedNormals (normal_rows.h): the
 // edge mask of each pixel row and, per output row, the chessboard distance
 // of every pixel to the nearest depth-discontinuity pixel, as a separable
-// min filter over the rows of the edge mask. Byte arithmetic over contiguous rows, so each pass vectorises
-// (64 pixels per instruction in the AVX-512 clone).
+// min filter over the rows of the edge mask. Float and byte arithmetic over
+// contiguous rows, so each pass vectorises (64 pixels per instruction in
+// the AVX-512 clone's byte passes).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -52,7 +53,6 @@ SG_SIMD_CLONES void MaskFromDepths(int w, const float* __restrict z, const float
   }
   edge[w - 1] = Jump(z[w - 2], z[w - 1], factor) | down[w - 1] | up[w - 1];
 }
-
 
 // column[u] = min(column[u], dist) where mask[u] is 1 (mask is 0 / 1).
 SG_SIMD_CLONES void MinWhereMasked(int w, std::uint8_t dist, const std::uint8_t* __restrict mask,
