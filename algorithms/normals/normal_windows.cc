@@ -14,83 +14,83 @@
 namespace sg::normals_detail {
 namespace {
 
-// Zeroth, first and second moments of the valid points of a region. Sums are
-// double: over a 640x480 frame, float loses the millimetre differences the
-// covariance of a small window depends on (the integral of x^2 reaches
-// ~1e3 m^2 while a window's scatter is ~1e-6 m^2).
-// Channels N, X, Y, Z | XX, XY, XZ, YY | YZ, ZZ as 4-, 4- and 2-wide
-// vectors: one AVX2 op each in the AVX2 clones (two SSE2 ops otherwise).
-// Per channel the operations and their order are those of a scalar loop, so
-// every clone gives the same bits. The vector types are 8-byte aligned so
-// Moments packs to 80 bytes.
-typedef double Double4 __attribute__((vector_size(32), aligned(8)));
+// Zeroth, first and second moments of the valid points of a region. Sums
+// are double: over a 640x480 frame, float loses the millimetre differences
+// the covariance of a small window depends on (the integral of x^2 reaches
+// ~1e3 m^2 while a window's scatter is ~1e-6 m^2). Per cell (integral
+// column) X, Y, Z, YZ | XX, XY, XZ, YY as two 4-wide vectors in 64 bytes,
+// one cache line (one AVX2 op each, two SSE2 ops), and ZZ, N in a 16-byte
+// side cell of a separate array, so a window's count (N: small integers,
+// exact in double) is known from its four side cells before the moments
+// are loaded. Per channel the operations and their order are those of a
+// scalar loop, so every clone gives the same bits. (Session 8: the 80-byte
+// N X Y Z | XX XY XZ YY | YZ ZZ cells straddled cache lines, and session 7
+// kept an integer count integral beside them. One 8-wide vector instead of
+// the two halves: GCC 12 lowers its shuffles through the stack in the AVX2
+// clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
+typedef double Double8 __attribute__((vector_size(64)));
+typedef double Double4 __attribute__((vector_size(32)));
 typedef double Double2 __attribute__((vector_size(16), aligned(8)));
-struct Moments {
-  Double4 first;   // N, X, Y, Z
-  Double4 second;  // XX, XY, XZ, YY
-  Double2 third;   // YZ, ZZ
+struct alignas(64) MomentCell {
+  Double4 lo;  // X, Y, Z, YZ
+  Double4 hi;  // XX, XY, XZ, YY
 };
-static_assert(sizeof(Moments) == 10 * sizeof(double));
+static_assert(sizeof(MomentCell) == 64 && alignof(MomentCell) == 64);
+typedef double SideVector __attribute__((vector_size(16)));
+struct alignas(16) SideCell {
+  SideVector v;  // ZZ, N
+};
 typedef float Float4 __attribute__((vector_size(16)));
 typedef float Float2 __attribute__((vector_size(8)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
-// pixel row r - 1 and integral row r - 1; index 0 of both rows is zero.
-// An invalid point adds zeros. Beside the moments, an integer integral of
-// the valid points: a window's count (the box sum of the N lane, an exact
-// small integer) is then known from four integer loads before the double
-// box sums, so its 1 / N comes from a table instead of a division on the
-// path of every covariance, and sparse windows skip the double loads.
-SG_SIMD_CLONES void BuildIntegralRow(
-    int w, const Eigen::Vector3f* __restrict p, const Moments* __restrict above,
-    Moments* __restrict cur, const std::uint32_t* __restrict count_above,
-    std::uint32_t* __restrict count_cur) {
-  cur[0] = Moments{}, count_cur[0] = 0;
-  Double4 r0 = {}, r1 = {};
-  Double2 r2 = {};
-  std::uint32_t count_row = 0;
+// pixel row r - 1 (PointRow's {x, y, z, 1} per pixel, zeros where invalid)
+// and integral row r - 1; index 0 of both rows is zero. The low lanes are
+// the product {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first
+// moments' bits are those of adding x itself), the high ones
+// {x, x, x, y} * {x, y, z, y}, the side cell's {z, 1} * {z, 1} (or zeros).
+SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
+                                     const MomentCell* __restrict above,
+                                     MomentCell* __restrict cur,
+                                     const SideCell* __restrict side_above,
+                                     SideCell* __restrict side_cur) {
+  cur[0] = MomentCell{}, side_cur[0] = SideCell{};
+  Double4 r_lo = {}, r_hi = {};
+  SideVector r_side = {};
   for (int u = 0; u < w; ++u) {
-    const Eigen::Vector3f& q = p[u];
-    // One non-finite x or y would poison every later sum of the integral.
-    const bool valid = Frame::IsValidPoint(q);
-    const double x = valid ? q.x() : 0.0, y = valid ? q.y() : 0.0, z = valid ? q.z() : 0.0;
-    r0 += Double4{valid ? 1.0 : 0.0, x, y, z};
-    r1 += Double4{x * x, x * y, x * z, y * y};
-    r2 += Double2{y * z, z * z};
-    cur[u + 1].first = r0 + above[u + 1].first;
-    cur[u + 1].second = r1 + above[u + 1].second;
-    cur[u + 1].third = r2 + above[u + 1].third;
-    count_row += valid;
-    count_cur[u + 1] = count_row + count_above[u + 1];
+    Double4 q;
+    std::memcpy(&q, points4 + 4 * u, sizeof(q));
+    r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
+    r_hi += __builtin_shufflevector(q, q, 0, 0, 0, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 1);
+    r_side += __builtin_shufflevector(q, q, 2, 3) * SideVector{q[2], 1.0};  // z * z, valid
+    cur[u + 1].lo = r_lo + above[u + 1].lo;
+    cur[u + 1].hi = r_hi + above[u + 1].hi;
+    side_cur[u + 1].v = r_side + side_above[u + 1].v;
   }
 }
 
-// 1 where the 4-neighbour pair (i, j) of depths zi, zj is a depth
-// discontinuity; false when either depth is NaN (the comparison fails).
-inline std::uint8_t Jump(float zi, float zj, float factor) {
-  return std::fabs(zi - zj) > factor * std::min(zi, zj);
-}
-
-// Jumps of one row: right[u] between (u, v) and (u + 1, v) for u < w - 1,
-// down[u] between (u, v) and (u, v + 1) (when `below` is given). Branch-free
-// over the depths (stride 3 in the xyz array) so it vectorises.
-SG_SIMD_CLONES void RowJumps(
-    int w, const float* __restrict xyz, const float* __restrict below, float factor,
-    std::uint8_t* __restrict right, std::uint8_t* __restrict down) {
-  for (int u = 0; u + 1 < w; ++u) right[u] = Jump(xyz[3 * u + 2], xyz[3 * u + 5], factor);
-  right[w - 1] = 0;
-  if (below == nullptr) {
-    for (int u = 0; u < w; ++u) down[u] = 0;
-    return;
+// The points of a pixel row for BuildIntegralRow, in a pass vectorised
+// across pixels: {x, y, z, 1} in double for a valid point, zeros for an
+// invalid one (one non-finite x or y would poison every later sum of the
+// integral; Frame::IsValidPoint without the short-circuit). (Session 8:
+// inside BuildIntegralRow's scalar loop, the checks and conversions were
+// half of its instructions.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4) {
+  for (int u = 0; u < w; ++u) {
+    const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
+    const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
+    points4[4 * u] = ok != 0 ? x : 0.0;
+    points4[4 * u + 1] = ok != 0 ? y : 0.0;
+    points4[4 * u + 2] = ok != 0 ? z : 0.0;
+    points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
   }
-  for (int u = 0; u < w; ++u) down[u] = Jump(xyz[3 * u + 2], below[3 * u + 2], factor);
 }
 
 // The integral rows (see BuildIntegralRow) kept in a ring of
 // 2 * max_half + 2 rows: the windows of output row v need integral rows
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
-// full 25 MB integral image of ten double channels. The edge mask of a
+// full 22 MB integral image of nine double channels. The edge mask of a
 // pixel row is formed right before its integral row (its jumps need that
 // row and the next), so the points are read once per frame while they are
 // in cache; the masks of the last 2 * max_half + 1 pixel rows are kept in a
@@ -103,19 +103,26 @@ class IntegralRows {
         ring_(2 * max_half + 2), mask_ring_(2 * max_half + 1) {
     const std::size_t cells = static_cast<std::size_t>(ring_) * stride_;
     // Per-thread buffers reused across frames: no allocation per call.
-    thread_local std::vector<Moments> moments;
-    thread_local std::vector<std::uint32_t> counts;
+    thread_local std::vector<MomentCell> moments;
+    thread_local std::vector<SideCell> sides;
     thread_local std::vector<std::uint8_t> masks;
     moments.resize(std::max(moments.size(), cells));
-    counts.resize(std::max(counts.size(), cells));
-    // The mask ring, then 3 rows: the right, down and up jumps of a row.
+    sides.resize(std::max(sides.size(), cells));
+    // The mask ring, then 2 rows: the down and up jumps of a row.
     const std::size_t w = frame.width;
-    masks.assign((mask_ring_ + 3) * w, 0);
-    moments_ = moments.data(), counts_ = counts.data(), masks_ = masks.data();
-    right_ = masks_ + mask_ring_ * w, down_ = right_ + w;
+    masks.assign((mask_ring_ + 2) * w, 0);
+    moments_ = moments.data(), sides_ = sides.data();
+    masks_ = masks.data();
+    down_ = masks_ + mask_ring_ * w;
     up_ = down_ + w;  // up: the row above's down jumps
-    std::fill(moments_, moments_ + stride_, Moments{});  // integral row 0
-    std::fill(counts_, counts_ + stride_, 0);
+    thread_local std::vector<float> depths;
+    depths.resize(2 * w);
+    z_ = depths.data(), z_below_ = z_ + w;
+    thread_local std::vector<double> points4;
+    points4.resize(4 * w);
+    points4_ = points4.data();
+    std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
+    std::fill(sides_, sides_ + stride_, SideCell{});
   }
 
   // Builds integral rows up to `row` (inclusive, <= height), and the edge
@@ -125,13 +132,14 @@ class IntegralRows {
       const int r = built_ + 1;
       const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
       EdgeMaskRow(r - 1);
-      BuildIntegralRow(frame_.width, frame_.points.data() + pixel0, MomentRow(r - 1),
-                       MomentRow(r), CountRow(r - 1), CountRow(r));
+      PointRow(frame_.width, frame_.points[pixel0].data(), points4_);
+      BuildIntegralRow(frame_.width, points4_, MomentRow(r - 1), MomentRow(r),
+                       SideRow(r - 1), SideRow(r));
     }
   }
   // Integral row r (must be in the ring).
-  Moments* MomentRow(int r) const { return moments_ + Offset(r); }
-  std::uint32_t* CountRow(int r) const { return counts_ + Offset(r); }
+  MomentCell* MomentRow(int r) const { return moments_ + Offset(r); }
+  SideCell* SideRow(int r) const { return sides_ + Offset(r); }
   // The edge mask of pixel row v (one of the last 2 * max_half + 1 built).
   const std::uint8_t* MaskRow(int v) const { return Mask(v); }
 
@@ -142,23 +150,26 @@ class IntegralRows {
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
   // The mask of pixel row v: 1 at both pixels of every 4-neighbour pair
   // across a depth discontinuity (any of the pixel's four pairs jumps).
-  // Rows must come in order (up_ holds row v - 1's down jumps).
+  // Rows must come in order (up_ holds row v - 1's down jumps, z_below_
+  // row v's depths).
   void EdgeMaskRow(int v) {
     const int w = frame_.width, h = frame_.height;
     const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    RowJumps(w, xyz, v + 1 < h ? xyz + 3 * w : nullptr, factor_, right_, down_);
-    std::uint8_t* edge = Mask(v);
-    edge[0] = right_[0] | down_[0] | up_[0];
-    for (int u = 1; u < w; ++u) edge[u] = right_[u] | right_[u - 1] | down_[u] | up_[u];
+    if (v == 0) DepthsOfRow(w, xyz, z_below_);
+    std::swap(z_, z_below_);  // z_: row v
+    if (v + 1 < h) DepthsOfRow(w, xyz + 3 * w, z_below_);
+    EdgeMaskOfRow(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
     std::swap(down_, up_);
   }
 
   const Frame& frame_;
   float factor_;
   int stride_, ring_, mask_ring_;
-  Moments* moments_;
-  std::uint32_t* counts_;
-  std::uint8_t *masks_, *right_, *down_, *up_;
+  MomentCell* moments_;
+  SideCell* sides_;
+  std::uint8_t *masks_, *down_, *up_;
+  float *z_, *z_below_;  // the depths of pixel rows v and v + 1
+  double* points4_;      // PointRow's output for the row being integrated
   int built_ = 0;
 };
 
@@ -172,10 +183,10 @@ struct RowWindows {
   // min_count[h]: a window of half-size h needs more than this many valid
   // points, max(3, min_valid_fraction * (2h + 1)^2) (double, as compared).
   double min_count[kMaxHalfWindowPx + 1];
-  const Moments* top[kMaxHalfWindowPx + 1];
-  const Moments* bottom[kMaxHalfWindowPx + 1];
-  const std::uint32_t* count_top[kMaxHalfWindowPx + 1];
-  const std::uint32_t* count_bottom[kMaxHalfWindowPx + 1];
+  const MomentCell* top[kMaxHalfWindowPx + 1];
+  const MomentCell* bottom[kMaxHalfWindowPx + 1];
+  const SideCell* side_top[kMaxHalfWindowPx + 1];
+  const SideCell* side_bottom[kMaxHalfWindowPx + 1];
   // inv_count[n] = 1.0 / n for n in [1, (2 max_half + 1)^2] (the same
   // correctly rounded division as per window).
   const double* inv_count = nullptr;
@@ -225,6 +236,53 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
   }
 }
 
+// The integral rows of one run of pixels with the same half-size, and
+// the row's covariance scratch.
+struct RunWindows {
+  const MomentCell *top, *bottom;
+  const SideCell *side_top, *side_bottom;
+  double min_count;
+  const double* inv_count;
+  float *cov_abcd, *cov_ef, *has;
+};
+
+// The window of pixel u over columns [u0, u1) of the run's rows: when it
+// holds enough valid points, its moments and their covariance into the
+// scratch and has[u] = 1 (0 otherwise). Inlined into WindowSums' loops,
+// so each loop's column arithmetic is simplified on its own.
+__attribute__((always_inline)) inline void Window(const RunWindows& r, int u, int u0, int u1) {
+  r.has[u] = 0.0f;
+  // ZZ and the count of valid points of the window (an exact integer).
+  const SideVector side = ((r.side_bottom[u1].v - r.side_top[u1].v) - r.side_bottom[u0].v) +
+                          r.side_top[u0].v;
+  if (side[1] < r.min_count) return;
+  const int n = static_cast<int>(side[1]);
+  // Box sum of the window, ((d - b) - c) + a per channel (a whole cell as
+  // one vector: one load and one op per step in the AVX-512 clone; GCC
+  // splits it into the two halves in the others).
+  Double8 a, b, c, d;
+  std::memcpy(&a, r.top + u0, sizeof(a)), std::memcpy(&b, r.top + u1, sizeof(b));
+  std::memcpy(&c, r.bottom + u0, sizeof(c)), std::memcpy(&d, r.bottom + u1, sizeof(d));
+  const Double8 m = ((d - b) - c) + a;
+  const double m_zz = side[0];
+  // The covariance (double for the subtraction, the result float), lane by
+  // lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ, YY and
+  // YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y; y*z, z*z).
+  const double inv = r.inv_count[n];  // = 1.0 / n
+  const Double4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3) * inv;
+  const Double4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7) * inv;
+  const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
+                              __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
+  const Double2 c2 = Double2{lo[3], m_zz * inv} -
+                     __builtin_shufflevector(lo, lo, 1, 2) * __builtin_shufflevector(lo, lo, 2, 2);
+  // Each lane rounded to float as a scalar conversion would.
+  const Float4 abcd = __builtin_convertvector(c1, Float4);
+  const Float2 ef = __builtin_convertvector(c2, Float2);
+  std::memcpy(r.cov_abcd + 4 * u, &abcd, sizeof(abcd));
+  std::memcpy(r.cov_ef + 2 * u, &ef, sizeof(ef));
+  r.has[u] = 1.0f;
+}
+
 // Pass 1 of an output row (scalar: each pixel has its own window): for a
 // pixel with a clean window (the half-size of pass 0 limited by the edge
 // distances, LimitHalvesByEdges) and enough valid points, the moments of
@@ -232,48 +290,38 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
 // (only for pixels with a window; pass 2 masks the stale values of the
 // others with has_window). Pixels with no clean window at the smallest half-size
 // are appended to `near_edge` (raster order; their normal is NaN until
-// NearEdgeFill copies one from a neighbour).
+// NearEdgeFill copies one from a neighbour). Run by run of equal
+// half-sizes (most neighbours share theirs): a run's integral rows are
+// looked up once, and the windows clear of the row's ends need no clamps
+// (session 8: 75 -> 50 instructions per window in the AVX2 clone).
 SG_SIMD_CLONES void WindowSums(const RowWindows& g, std::size_t row, RowScratch* s,
                                std::vector<std::size_t>* near_edge) {
   const int w = g.width;
-  float* __restrict cov_abcd = s->cov.data();
-  float* __restrict cov_ef = cov_abcd + 4 * static_cast<std::size_t>(w);
-  float* __restrict has = s->has_window.data();
+  RunWindows r;
+  r.cov_abcd = s->cov.data(), r.cov_ef = r.cov_abcd + 4 * static_cast<std::size_t>(w);
+  r.has = s->has_window.data(), r.inv_count = g.inv_count;
   const std::int32_t* __restrict halves = s->half.data();
-  for (int u = 0; u < w; ++u) {
-    has[u] = 0.0f;
+  for (int u = 0; u < w;) {
     const int half = halves[u];
-    if (half == 0) continue;  // invalid point
-    if (half < 0) {
-      near_edge->push_back(row + u);
+    int end = u + 1;
+    while (end < w && halves[end] == half) ++end;
+    if (half <= 0) {  // 0: invalid point, < 0: no clean window
+      for (int k = u; k < end; ++k) r.has[k] = 0.0f;
+      if (half < 0) {
+        for (int k = u; k < end; ++k) near_edge->push_back(row + k);
+      }
+      u = end;
       continue;
     }
-    const int u0 = std::max(0, u - half), u1 = std::min(w - 1, u + half);
-    // The valid points of the window (exactly the box sum of the N lane).
-    const std::uint32_t *ct = g.count_top[half], *cb = g.count_bottom[half];
-    const std::uint32_t n = cb[u1 + 1] - cb[u0] - ct[u1 + 1] + ct[u0];
-    if (static_cast<double>(n) < g.min_count[half]) continue;
-    // Box sum of the window, ((d - b) - c) + a per channel.
-    const Moments &a = g.top[half][u0], &b = g.top[half][u1 + 1],
-                  &c = g.bottom[half][u0], &d = g.bottom[half][u1 + 1];
-    const Double4 m0 = ((d.first - b.first) - c.first) + a.first;
-    const Double4 m1 = ((d.second - b.second) - c.second) + a.second;
-    const Double2 m2 = ((d.third - b.third) - c.third) + a.third;
-    // The covariance (double for the subtraction, the result float), lane
-    // by lane: mean = {-, mx, my, mz}; XX, XY, XZ, YY and YZ, ZZ minus the
-    // products of the means' lanes (x*x, x*y, x*z, y*y; y*z, z*z).
-    const double inv = g.inv_count[n];  // = 1.0 / m0[0]
-    const Double4 mean = m0 * inv;
-    const Double4 c1 = m1 * inv - __builtin_shufflevector(mean, mean, 1, 1, 1, 2) *
-                                      __builtin_shufflevector(mean, mean, 1, 2, 3, 2);
-    const Double2 c2 = m2 * inv - __builtin_shufflevector(mean, mean, 2, 3) *
-                                      __builtin_shufflevector(mean, mean, 3, 3);
-    // Each lane rounded to float as a scalar conversion would.
-    const Float4 abcd = __builtin_convertvector(c1, Float4);
-    const Float2 ef = __builtin_convertvector(c2, Float2);
-    std::memcpy(cov_abcd + 4 * u, &abcd, sizeof(abcd));
-    std::memcpy(cov_ef + 2 * u, &ef, sizeof(ef));
-    has[u] = 1.0f;
+    r.top = g.top[half], r.bottom = g.bottom[half];
+    r.side_top = g.side_top[half], r.side_bottom = g.side_bottom[half];
+    r.min_count = g.min_count[half];
+    // Columns [u - half, u + half + 1) clamped to [0, w) at the row's ends.
+    const int inner_begin = std::min(end, std::max(u, half));
+    const int inner_end = std::max(inner_begin, std::min(end, w - half));
+    for (; u < inner_begin; ++u) Window(r, u, 0, std::min(w, u + half + 1));
+    for (; u < inner_end; ++u) Window(r, u, u - half, u + half + 1);
+    for (; u < end; ++u) Window(r, u, std::max(0, u - half), w);
   }
 }
 
@@ -309,8 +357,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     for (int half = 0; half <= g.max_half; ++half) {
       const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
       g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
-      g.count_top[half] = integral.CountRow(v0);
-      g.count_bottom[half] = integral.CountRow(v1 + 1);
+      g.side_top[half] = integral.SideRow(v0), g.side_bottom[half] = integral.SideRow(v1 + 1);
     }
     const std::uint8_t* mask_rows[2 * kMaxHalfWindowPx + 1];
     for (int k = 0; k <= 2 * g.max_half; ++k) {
