@@ -1,13 +1,16 @@
 #include "algorithms/surfels/point_features.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "algorithms/core/simd_clones.h"
 #include "algorithms/surfels/cie_lab.h"
 #include "algorithms/surfels/fast_angles.h"
+#include "algorithms/surfels/feature_rows.h"
 
 namespace sg {
 namespace {
@@ -55,12 +58,14 @@ SG_SIMD_CLONES void AccumulateOtherRow(
 // a1[u], a2[u] = the angles of the pairs (u, u + 1), (u, u + 2); pairs
 // reaching into the zero-weight pad columns right of the row (SoaRing) are
 // +0, so a1[w - 1], a2[w - 2], a2[w - 1] = +0.
-SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
+SG_SIMD_CLONES void SameRowAnglesRadius2(int u_begin, int u_end,
+                                         const float* __restrict nx,
                                          const float* __restrict ny,
                                          const float* __restrict nz,
-                                         const float* __restrict weight, float* __restrict a1,
+                                         const float* __restrict weight,
+                                         float* __restrict a1,
                                          float* __restrict a2) {
-  for (int u = 0; u < w; ++u) {
+  for (int u = u_begin; u < u_end; ++u) {
     const float d1 = nx[u] * nx[u + 1] + ny[u] * ny[u + 1] + nz[u] * nz[u + 1];
     a1[u] = FastAcos(d1) * (weight[u] * weight[u + 1]);
     const float d2 = nx[u] * nx[u + 2] + ny[u] * ny[u + 2] + nz[u] * nz[u + 2];
@@ -72,9 +77,11 @@ SG_SIMD_CLONES void SameRowAnglesRadius2(int w, const float* __restrict nx,
 // the order of AccumulateSameRow's loops for du = 1 then 2 (i side, j side);
 // a1, a2 have zero pads left of the row, and +0 terms leave the sums' bits
 // unchanged (the sums are >= +0).
-SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
-                                     const float* __restrict a2, float* __restrict sum) {
-  for (int x = 0; x < w; ++x) {
+SG_SIMD_CLONES void AddSameRowAngles(int x_begin, int x_end,
+                                     const float* __restrict a1,
+                                     const float* __restrict a2,
+                                     float* __restrict sum) {
+  for (int x = x_begin; x < x_end; ++x) {
     float s = sum[x];
     s += a1[x];
     s += a1[x - 1];
@@ -93,11 +100,13 @@ SG_SIMD_CLONES void AddSameRowAngles(int w, const float* __restrict a1,
 // +0, which leaves every sum's bits unchanged (the sums are >= +0), so each
 // sum gets the same value as from the single-offset calls, which skip them.
 SG_SIMD_CLONES void AnglesOtherRowRadius2(
-    int w, const float* __restrict nxi, const float* __restrict nyi,
-    const float* __restrict nzi, const float* __restrict wi, const float* __restrict nxj,
-    const float* __restrict nyj, const float* __restrict nzj, const float* __restrict wj,
-    float* __restrict sum_i, int stride, float* __restrict angle) {
-  for (int u = 0; u < w; ++u) {
+    int u_begin, int u_end, const float* __restrict nxi,
+    const float* __restrict nyi, const float* __restrict nzi,
+    const float* __restrict wi, const float* __restrict nxj,
+    const float* __restrict nyj, const float* __restrict nzj,
+    const float* __restrict wj, float* __restrict sum_i, int stride,
+    float* __restrict angle) {
+  for (int u = u_begin; u < u_end; ++u) {
     const float xi = nxi[u], yi = nyi[u], zi = nzi[u], vi = wi[u];
     float s = sum_i[u];
     for (int k = 0; k < 5; ++k) {
@@ -115,65 +124,15 @@ SG_SIMD_CLONES void AnglesOtherRowRadius2(
 // (x - du, x) for du = -2 .. 2 in that order (the order of the single-offset
 // calls). The angle rows have two zero columns on either side (pairs whose
 // i side is outside the row), adding +0 as above.
-SG_SIMD_CLONES void AddOtherRowAngles(int w, const float* __restrict angle, int stride,
+SG_SIMD_CLONES void AddOtherRowAngles(int x_begin, int x_end,
+                                      const float* __restrict angle, int stride,
                                       float* __restrict sum_j) {
-  for (int x = 0; x < w; ++x) {
+  for (int x = x_begin; x < x_end; ++x) {
     float s = sum_j[x];
     for (int k = 0; k < 5; ++k) s += angle[k * stride + x - (k - 2)];
     sum_j[x] = s;
   }
 }
-
-// Number of valid normals in the (2 radius + 1)^2 window of every pixel,
-// centre excluded (the denominator of Eq. 3): a separable box sum of the
-// 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives
-// the counts of rows 0, 1, ... in turn, from the weight rows it is handed
-// (the features stage keeps only a ring of rows). The values are small
-// integers, so every float sum is exact and the order of the additions does
-// not matter.
-class NeighbourCounts {
- public:
-  explicit NeighbourCounts(int w, int radius) : w_(w), radius_(radius) {
-    thread_local std::vector<float> buffer;
-    // Column sums with `radius` zeros on either side (the image border), then
-    // the counts.
-    buffer.assign(2 * static_cast<std::size_t>(w) + 2 * radius, 0.0f);
-    column_ = buffer.data() + radius, count_ = column_ + w + radius;
-  }
-  // Adds a weight row to the column sums (rows 0 .. radius - 1 before the
-  // first Next()).
-  void Add(const float* row) {
-    for (int u = 0; u < w_; ++u) column_[u] += row[u];
-  }
-  // Counts of the next row v from its own weights, those of row v + radius
-  // (`add`, nullptr past the last row) and of row v - radius - 1 (`drop`,
-  // nullptr before the first); valid until the next call.
-  const float* Next(const float* centre, const float* add, const float* drop) {
-    const int w = w_;
-    // column[u] = valid pixels of column u in rows [v - radius, v + radius].
-    if (add != nullptr) Add(add);
-    if (drop != nullptr) {
-      for (int u = 0; u < w; ++u) column_[u] -= drop[u];
-    }
-    BoxRow(w, radius_, column_, centre, count_);
-    return count_;
-  }
-
- private:
-  // count[u] = column[u - radius] + ... + column[u + radius] - centre[u]
-  // (column is zero-padded): one vectorised pass per shift, instead of a
-  // running prefix sum, whose serial float additions were a latency chain.
-  SG_SIMD_CLONES static void BoxRow(int w, int radius, const float* __restrict column,
-                                    const float* __restrict centre, float* __restrict count) {
-    for (int u = 0; u < w; ++u) count[u] = -centre[u];
-    for (int k = -radius; k <= radius; ++k) {
-      for (int u = 0; u < w; ++u) count[u] += column[u + k];
-    }
-  }
-
-  int w_, radius_;
-  float *column_, *count_;
-};
 
 // Eq. 3 of one finished row: the mean angle, 0 without valid neighbours,
 // NaN at an invalid pixel. Clears the row's sums for their next use.
@@ -185,6 +144,29 @@ SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restric
   }
 }
 
+// BetaRow over a row's valid ranges, NaN elsewhere (invalid pixels, whose
+// sums are +0: every pair with an invalid pixel adds +0).
+void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum,
+                const float* count, const float* weight, float* beta) {
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    std::fill(beta + done, beta + r.begin, kNaN);
+    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin,
+            beta + r.begin);
+    done = r.end;
+  }
+  std::fill(beta + done, beta + w, kNaN);
+}
+
+// x where keep is all ones, +0 (bits 0) or `other` where it is 0: a select
+// on the bits. GCC 12 turned the float selects of SoaNormalsAndGamma into
+// masked stores, each behind a test-and-branch on the mask, in the AVX2
+// clone (callgrind: 20.8 -> 15.4 instructions per pixel with bit selects).
+inline float KeepOr(float x, std::uint32_t keep, std::uint32_t other_bits = 0) {
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(x) & keep) |
+                              (other_bits & ~keep));
+}
+
 // Validity, SoA normals (zero, weight 0 where invalid) and Eq. 4, branch-
 // free so it vectorises: the atan2 form of Eq. 4 equals acos of the cosine
 // for unit vectors.
@@ -193,24 +175,32 @@ SG_SIMD_CLONES void SoaNormalsAndGamma(
     const Eigen::Vector3f* __restrict normals, float* __restrict nx, float* __restrict ny,
     float* __restrict nz, float* __restrict weight, float* __restrict gamma,
     std::uint8_t* __restrict valid) {
+  constexpr std::uint32_t kNaNBits = std::bit_cast<std::uint32_t>(kNaN);
   for (std::size_t i = 0; i < n; ++i) {
     const float px = points[i].x(), py = points[i].y(), pz = points[i].z();
     const float qx = normals[i].x(), qy = normals[i].y(), qz = normals[i].z();
-    const bool ok = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) &&
-                    std::isfinite(qx);
+    // & rather than && (no short-circuit): 15.4 against 17.7 instructions
+    // per pixel in the AVX2 clone.
+    const std::uint32_t ok = static_cast<std::uint32_t>(std::isfinite(px)) &
+                             static_cast<std::uint32_t>(std::isfinite(py)) &
+                             static_cast<std::uint32_t>(std::isfinite(pz)) &
+                             static_cast<std::uint32_t>(std::isfinite(qx));
+    const std::uint32_t keep = 0u - ok;
     const float cosine = (qx * px + (qy * py + qz * pz)) /
                          std::sqrt(px * px + (py * py + pz * pz));  // as Eigen's dot, norm;
-    gamma[i] = ok ? FastAcos(cosine) : kNaN;
-    nx[i] = ok ? qx : 0.0f, ny[i] = ok ? qy : 0.0f, nz[i] = ok ? qz : 0.0f;
-    weight[i] = ok ? 1.0f : 0.0f;
-    valid[i] = ok;
+    gamma[i] = KeepOr(FastAcos(cosine), keep, kNaNBits);
+    nx[i] = KeepOr(qx, keep), ny[i] = KeepOr(qy, keep),
+    nz[i] = KeepOr(qz, keep);
+    weight[i] = KeepOr(1.0f, keep);
+    valid[i] = static_cast<std::uint8_t>(ok);
   }
 }
 
 // Structure-of-arrays normals (zero, weight 0 where invalid) of the rows
 // v - radius - 1 .. v + radius that Eq. 3's row v needs, in a ring of
 // 2 radius + 2 rows (per thread, reused across frames): a frame-sized SoA
-// copy was 4.9 MB written and read back per 640x480 frame.
+// copy was 4.9 MB written and read back per 640x480 frame. With each row's
+// valid ranges.
 class SoaRing {
  public:
   // Each row of each array has kPad zero columns (normal 0, weight 0) on
@@ -218,29 +208,69 @@ class SoaRing {
   static constexpr int kPad = 2;
   SoaRing(int w, int radius) : stride_(w + 2 * kPad), rows_(2 * radius + 2) {
     thread_local std::vector<float> buffer;
+    thread_local std::vector<std::vector<PixelRange>> range_buffer;
     buffer.assign(4 * static_cast<std::size_t>(rows_) * stride_, 0.0f);
+    if (range_buffer.size() < static_cast<std::size_t>(rows_))
+      range_buffer.resize(rows_);
     data_ = buffer.data() + kPad;
+    ranges_ = range_buffer.data();
   }
   float* nx(int v) { return Row(v); }
   float* ny(int v) { return Row(v) + stride_; }
   float* nz(int v) { return Row(v) + 2 * stride_; }
   float* weight(int v) { return Row(v) + 3 * stride_; }
+  std::vector<PixelRange>& ranges(int v) { return ranges_[v % rows_]; }
 
  private:
   float* Row(int v) { return data_ + static_cast<std::size_t>(v % rows_) * 4 * stride_; }
   int stride_, rows_;
   float* data_;
+  std::vector<PixelRange>* ranges_;
 };
 
-// Row v's gamma (Eq. 4), validity, Lab and SoA normals (into the ring).
+// Row v's gamma (Eq. 4), validity, valid ranges, Lab and SoA normals (into
+// the ring). Lab only over the valid ranges (NaN elsewhere, as RgbToLab
+// gives invalid pixels).
 void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* soa,
                 PointFeatures* out) {
   const int w = frame.width;
   const std::size_t i0 = static_cast<std::size_t>(v) * w;
-  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0, soa->nx(v),
-                     soa->ny(v), soa->nz(v), soa->weight(v), out->gamma_rad.data() + i0,
-                     out->valid.data() + i0);
-  RgbToLab(w, frame.colors.data() + i0, out->valid.data() + i0, out->lab.data()[i0].data());
+  std::uint8_t* valid = out->valid.data() + i0;
+  SoaNormalsAndGamma(w, frame.points.data() + i0, normals.normals.data() + i0,
+                     soa->nx(v), soa->ny(v), soa->nz(v), soa->weight(v),
+                     out->gamma_rad.data() + i0, valid);
+  std::vector<PixelRange>& ranges = soa->ranges(v);
+  ValidRanges(w, valid, &ranges);
+  float* lab = out->lab.data()[i0].data();
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    std::fill(lab + 3 * done, lab + 3 * r.begin, kNaN);
+    RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin,
+             valid + r.begin, lab + 3 * r.begin);
+    done = r.end;
+  }
+  std::fill(lab + 3 * done, lab + 3 * w, kNaN);
+}
+
+// The radius-2 kernels compute the angles of the pairs whose row-v pixel is
+// in a valid range only; a pair with an invalid row-v pixel is +0. The sums
+// of pixel x read the angles of row-v pixels x - 2 .. x + 2 and are updated
+// for x within 2 pixels of a range only (further away every term is +0, and
+// adding +0 leaves a sum's bits unchanged): so the angle rows must hold
+// zeros in the kMargin columns either side of each range, where an earlier
+// row's ranges may have left angles. Ranges are a block >= 2 kMargin
+// apart, so the widened ranges of the sums do not overlap.
+constexpr int kMargin = 4;
+static_assert(kValidBlockPx >= 2 * kMargin);
+void ZeroRangeMargins(int w, const std::vector<PixelRange>& ranges,
+                      float* angle, std::size_t stride, int rows) {
+  for (int k = 0; k < rows; ++k) {
+    float* row = angle + k * stride;
+    for (const PixelRange& r : ranges) {
+      std::fill(row + std::max(0, r.begin - kMargin), row + r.begin, 0.0f);
+      std::fill(row + r.end, row + std::min(w, r.end + kMargin), 0.0f);
+    }
+  }
 }
 
 // Eq. 3's per-pixel angle sums of rows v .. v + radius, in a ring.
@@ -260,10 +290,15 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
   // ComputeRows): rows 0 .. 4 for the other-row blocks, 5 and 6 same-row.
   const std::size_t stride = static_cast<std::size_t>(w) + 4;
   float* padded = angle + w + 2;
+  const std::vector<PixelRange>& ranges = soa->ranges(v);
   if (radius == 2) {
+    // Over the valid ranges only (ZeroRangeMargins).
+    ZeroRangeMargins(w, ranges, padded, stride, 7);
     float *a1 = padded + 5 * stride, *a2 = padded + 6 * stride;
-    SameRowAnglesRadius2(w, nx, ny, nz, wi, a1, a2);
-    AddSameRowAngles(w, a1, a2, sum_i);
+    for (const PixelRange& r : ranges) {
+      SameRowAnglesRadius2(r.begin, r.end, nx, ny, nz, wi, a1, a2);
+      AddSameRowAngles(r.begin, std::min(w, r.end + 2), a1, a2, sum_i);
+    }
   } else {
     for (int du = 1; du <= radius; ++du) {
       AccumulateSameRow(0, w - du, 0, du, nx, ny, nz, wi, sum_i, angle);
@@ -275,8 +310,12 @@ void AccumulateRow(int w, int h, int radius, int v, SoaRing* soa, const SumRing&
     const float* wj = soa->weight(v + dv);
     if (radius == 2) {
       // One (dv, du = -2 .. 2) block, bit for bit as the five calls below.
-      AnglesOtherRowRadius2(w, nx, ny, nz, wi, jx, jy, jz, wj, sum_i, w + 4, padded);
-      AddOtherRowAngles(w, padded, w + 4, sum_j);
+      for (const PixelRange& r : ranges) {
+        AnglesOtherRowRadius2(r.begin, r.end, nx, ny, nz, wi, jx, jy, jz, wj,
+                              sum_i, w + 4, padded);
+        AddOtherRowAngles(std::max(0, r.begin - 2), std::min(w, r.end + 2),
+                          padded, w + 4, sum_j);
+      }
       continue;
     }
     for (int du = -radius; du <= radius; ++du) {
@@ -309,7 +348,7 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
   NeighbourCounts counts(w, radius);
   for (int v = 0; v < std::min(h, radius); ++v) {
     PrepareRow(frame, normals, v, &soa, out);
-    counts.Add(soa.weight(v));
+    counts.Add(soa.weight(v), soa.ranges(v));
   }
   // Row-major outer loop, offsets inner: the few rows an offset touches stay
   // in cache (offset-major order streams every array once per offset).
@@ -317,10 +356,14 @@ void ComputeRows(const Frame& frame, const NormalImage& normals, int radius,
     const bool add = v + radius < h;
     if (add) PrepareRow(frame, normals, v + radius, &soa, out);
     AccumulateRow(w, h, radius, v, &soa, sum_row, angle_buffer.data());
-    const float* count = counts.Next(soa.weight(v), add ? soa.weight(v + radius) : nullptr,
-                                     v - radius - 1 >= 0 ? soa.weight(v - radius - 1) : nullptr);
-    BetaRow(w, sum_row(v), count, soa.weight(v),
-            out->beta_rad.data() + static_cast<std::size_t>(v) * w);
+    const std::vector<PixelRange>& ranges = soa.ranges(v);
+    const int drop = v - radius - 1;
+    const float* count = counts.Next(
+        soa.weight(v), ranges, add ? soa.weight(v + radius) : nullptr,
+        soa.ranges(v + radius), drop >= 0 ? soa.weight(drop) : nullptr,
+        soa.ranges(std::max(drop, 0)));
+    BetaRanges(w, ranges, sum_row(v), count, soa.weight(v),
+               out->beta_rad.data() + static_cast<std::size_t>(v) * w);
     if (row_done) row_done(v);
   }
 }
