@@ -105,7 +105,9 @@ void ExpectSameAsPlain(int w, int h, double link_p, unsigned seed) {
     joined += ours[i] != plain[i];
   }
   EXPECT_EQ(differ, 0u);
-  if (w >= 64) EXPECT_GT(joined, 0u);  // the joining rule was exercised
+  if (w >= 64) {
+    EXPECT_GT(joined, 0u);  // the joining rule was exercised
+  }
 }
 
 TEST(TwoPassRowsTest, EqualsThePlainLoopOnRandomCodes) {
