@@ -27,6 +27,16 @@ methods:
   - name: surfelgrasp
     label: surfelgrasp-noise-window
     set: {run_grasping: false, normals.target_noise_rad: 0.04}
+  # The same window with the axial noise coefficient measured on each frame
+  # (normals.estimate_axial_noise; second differences of 1/z, method_notes
+  # "Session 8: per-frame depth noise") instead of the Kinect v1 value. The
+  # estimate counts the 1/8 px disparity steps as noise (1.67e-3 /m here
+  # against the model's 1.425e-3), so the target is 0.045 (chosen on the
+  # same 24 generated frames, seed 2). One setting for Tables 1-3: Cornell's
+  # smoother depth reads 5.3e-4 /m and osd-learn 1.1e-3 /m.
+  - name: surfelgrasp
+    label: surfelgrasp-noise-window-estimated
+    set: {run_grasping: false, normals.target_noise_rad: 0.045, normals.estimate_axial_noise: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc

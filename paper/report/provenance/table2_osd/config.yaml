@@ -38,6 +38,13 @@ methods:
   - name: surfelgrasp
     label: surfelgrasp-variant
     set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true, grouping.convexity.tangent_planes: true, grouping.container.enabled: true}
+  # The variant with the noise-adaptive normal window and the per-frame axial
+  # noise estimate (Table 1's surfelgrasp-noise-window-estimated setting;
+  # method_notes "Session 8: per-frame depth noise"): osd-learn reads
+  # 1.04-1.16e-3 /m at 0.77 m, where the windows barely grow.
+  - name: surfelgrasp
+    label: surfelgrasp-variant-noise-window-estimated
+    set: {run_grasping: false, surfels.normal_split.enabled: true, surfels.normal_split.wide_crease: true, grouping.coplanarity.occluded_parts: true, grouping.convexity.tangent_planes: true, grouping.container.enabled: true, normals.target_noise_rad: 0.045, normals.estimate_axial_noise: true}
   - name: lccp
     set: {run_grasping: false}
   - name: cpc

@@ -40,6 +40,29 @@ methods:
       grasping.protrusion_noise_sigmas: 4
       grasping.protrusion_include_unlabelled: true
       grasping.grasp_object_outline: true
+  # The noise-adaptive normal window with the per-frame axial noise estimate
+  # (Table 1's surfelgrasp-noise-window-estimated setting; method_notes
+  # "Session 8: per-frame depth noise"): Cornell's TIFF depth reads 5.3e-4
+  # /m, so the windows stay near the metric ones, where the Kinect value
+  # (1.425e-3) cost 23-27 points here.
+  - name: surfelgrasp
+    label: surfelgrasp-noise-window-estimated
+    set:
+      grasping.max_alpha_rad: 0.06981317   # 4 deg
+      grasping.max_beta_rad: 0.06981317
+      grasping.collision_distance_m: 0.01
+      grasping.histogram_bin_m: 0.01
+      grasping.top_grasp_rule: nearest_image_centre
+      grasping.grasp_support_minor_surfels: true
+      grasping.support_protrusion_m: 0.01
+      grasping.protrusion_min_extent_m: 0.17
+      grasping.rank_distance: grasp_points
+      grasping.finger_width_m: 0.03
+      grasping.protrusion_noise_sigmas: 4
+      grasping.protrusion_include_unlabelled: true
+      grasping.grasp_object_outline: true
+      normals.target_noise_rad: 0.045
+      normals.estimate_axial_noise: true
   - name: surfelgrasp
     label: surfelgrasp-colour
     set:
