@@ -25,6 +25,21 @@ constexpr int kValidBlockPx = 16;
 void ValidRanges(int w, const std::uint8_t* valid,
                  std::vector<PixelRange>* ranges);
 
+// Runs kernel(range) on each of a row's ranges and gap(begin, end) on the
+// pixels between and around them ([0, w) is covered once, in order): the
+// per-pixel kernels over the valid pixels, their constant elsewhere.
+template <class Kernel, class Gap>
+void ForRangesAndGaps(int w, const std::vector<PixelRange>& ranges, Kernel kernel,
+                      Gap gap) {
+  int done = 0;
+  for (const PixelRange& r : ranges) {
+    gap(done, r.begin);
+    kernel(r);
+    done = r.end;
+  }
+  gap(done, w);
+}
+
 // Number of valid normals in the (2 radius + 1)^2 window of every pixel,
 // centre excluded (the denominator of Eq. 3): a separable box sum of the
 // 0/1 weights, instead of a count per pixel pair. Row by row: Next() gives

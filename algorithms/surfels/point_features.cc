@@ -148,14 +148,13 @@ SG_SIMD_CLONES void BetaRow(int w, float* __restrict sum, const float* __restric
 // sums are +0: every pair with an invalid pixel adds +0).
 void BetaRanges(int w, const std::vector<PixelRange>& ranges, float* sum,
                 const float* count, const float* weight, float* beta) {
-  int done = 0;
-  for (const PixelRange& r : ranges) {
-    std::fill(beta + done, beta + r.begin, kNaN);
-    BetaRow(r.end - r.begin, sum + r.begin, count + r.begin, weight + r.begin,
-            beta + r.begin);
-    done = r.end;
-  }
-  std::fill(beta + done, beta + w, kNaN);
+  ForRangesAndGaps(
+      w, ranges,
+      [&](const PixelRange& r) {
+        BetaRow(r.end - r.begin, sum + r.begin, count + r.begin,
+                weight + r.begin, beta + r.begin);
+      },
+      [&](int begin, int end) { std::fill(beta + begin, beta + end, kNaN); });
 }
 
 // x where keep is all ones, +0 (bits 0) or `other` where it is 0: a select
@@ -242,14 +241,15 @@ void PrepareRow(const Frame& frame, const NormalImage& normals, int v, SoaRing* 
   std::vector<PixelRange>& ranges = soa->ranges(v);
   ValidRanges(w, valid, &ranges);
   float* lab = out->lab.data()[i0].data();
-  int done = 0;
-  for (const PixelRange& r : ranges) {
-    std::fill(lab + 3 * done, lab + 3 * r.begin, kNaN);
-    RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin,
-             valid + r.begin, lab + 3 * r.begin);
-    done = r.end;
-  }
-  std::fill(lab + 3 * done, lab + 3 * w, kNaN);
+  ForRangesAndGaps(
+      w, ranges,
+      [&](const PixelRange& r) {
+        RgbToLab(r.end - r.begin, frame.colors.data() + i0 + r.begin,
+                 valid + r.begin, lab + 3 * r.begin);
+      },
+      [&](int begin, int end) {
+        std::fill(lab + 3 * begin, lab + 3 * end, kNaN);
+      });
 }
 
 // The radius-2 kernels compute the angles of the pairs whose row-v pixel is
