@@ -20,12 +20,6 @@ inline std::uint8_t Jump(float zi, float zj, float factor) {
   return std::fabs(zi - zj) > factor * std::min(zi, zj);
 }
 
-// The depths of one pixel row, contiguous (stride 3 in the xyz array), so
-// the jumps below compare contiguous floats.
-SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restrict z) {
-  for (int u = 0; u < w; ++u) z[u] = xyz[3 * u + 2];
-}
-
 // The edge mask of a pixel row of depths z: edge[u] = 1 when any of the
 // pixel's four pairs jumps, from its right and left jumps (each evaluated
 // as the pair (u, u + 1) is, so the bits are those of one right-jump row),
@@ -102,8 +96,6 @@ void EdgeDistances(int w, int max_half, const std::uint8_t* const* mask_rows,
   }
   MinOverColumns(w, max_half, inner, dist);
 }
-
-void DepthsOfRow(int w, const float* xyz, float* z) { DepthRow(w, xyz, z); }
 
 void EdgeMaskOfRow(int w, const float* z, const float* below, float factor,
                    const std::uint8_t* up, std::uint8_t* down, std::uint8_t* edge) {

@@ -64,9 +64,6 @@ class NearEdgeFill {
 void EstimateRowNormals(const Frame& frame, const NormalOptions& options, NormalImage* out,
                         NearEdgeFill* fill);
 
-// The depths of a pixel row of `w` points (xyz, stride 3) into z.
-void DepthsOfRow(int w, const float* xyz, float* z);
-
 // The edge mask of a pixel row of depths z: edge[u] = 1 where any of the
 // pixel's four 4-neighbour pairs is a depth discontinuity (|zi - zj| >
 // factor * min(zi, zj)). `below`: the next row's depths (nullptr for the

@@ -69,13 +69,17 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
   }
 }
 
-// The points of a pixel row for BuildIntegralRow, in a pass vectorised
-// across pixels: {x, y, z, 1} in double for a valid point, zeros for an
-// invalid one (one non-finite x or y would poison every later sum of the
-// integral; Frame::IsValidPoint without the short-circuit). (Session 8:
-// inside BuildIntegralRow's scalar loop, the checks and conversions were
-// half of its instructions.)
-SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4) {
+// The points of a pixel row for BuildIntegralRow and its depths for the
+// edge mask, in one pass vectorised across pixels (the row's first touch):
+// {x, y, z, 1} in double for a valid point, zeros for an invalid one (one
+// non-finite x or y would poison every later sum of the integral;
+// Frame::IsValidPoint without the short-circuit), and z as it is, NaN or
+// not (the jumps compare the raw depths). (Session 8: inside
+// BuildIntegralRow's scalar loop, the checks and conversions were half of
+// its instructions. Session 9: the depths were a pass of their own over the
+// same points, one row ahead of this one.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4,
+                             float* __restrict depths) {
   for (int u = 0; u < w; ++u) {
     const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
     const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
@@ -83,6 +87,7 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
     points4[4 * u + 1] = ok != 0 ? y : 0.0;
     points4[4 * u + 2] = ok != 0 ? z : 0.0;
     points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
+    depths[u] = z;
   }
 }
 
@@ -91,9 +96,9 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
 // full 22 MB integral image of nine double channels. The edge mask of a
-// pixel row is formed right before its integral row (its jumps need that
-// row and the next), so the points are read once per frame while they are
-// in cache; the masks of the last 2 * max_half + 1 pixel rows are kept in a
+// pixel row is formed right after its integral row, from the depths
+// PointRow wrote for it and for the next row (its jumps need both), so the
+// points are read once per frame; the masks of the last 2 * max_half + 1 pixel rows are kept in a
 // ring of their own (no frame-sized mask), which covers the rows
 // v - max_half .. v + max_half that output row v's edge distances need.
 class IntegralRows {
@@ -126,15 +131,19 @@ class IntegralRows {
   }
 
   // Builds integral rows up to `row` (inclusive, <= height), and the edge
-  // masks of pixel rows up to row - 1.
+  // masks of pixel rows up to row - 1. PointRow runs one pixel row ahead of
+  // the integral (the mask of row r - 1 needs row r's depths), so each
+  // points row is read once.
   void BuildUpTo(int row) {
+    const int w = frame_.width, h = frame_.height;
     for (; built_ < row; ++built_) {
-      const int r = built_ + 1;
-      const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
-      EdgeMaskRow(r - 1);
-      PointRow(frame_.width, frame_.points[pixel0].data(), points4_);
-      BuildIntegralRow(frame_.width, points4_, MomentRow(r - 1), MomentRow(r),
-                       SideRow(r - 1), SideRow(r));
+      const int r = built_ + 1;  // from pixel row r - 1
+      if (r == 1) PointRow(w, PointsOfRow(0), points4_, z_below_);
+      std::swap(z_, z_below_);  // z_: row r - 1; points4_ holds row r - 1
+      BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r));
+      if (r < h) PointRow(w, PointsOfRow(r), points4_, z_below_);
+      EdgeMaskOfRow(w, z_, r < h ? z_below_ : nullptr, factor_, up_, down_, Mask(r - 1));
+      std::swap(down_, up_);
     }
   }
   // Integral row r (must be in the ring).
@@ -148,18 +157,8 @@ class IntegralRows {
     return masks_ + static_cast<std::size_t>(v % mask_ring_) * frame_.width;
   }
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
-  // The mask of pixel row v: 1 at both pixels of every 4-neighbour pair
-  // across a depth discontinuity (any of the pixel's four pairs jumps).
-  // Rows must come in order (up_ holds row v - 1's down jumps, z_below_
-  // row v's depths).
-  void EdgeMaskRow(int v) {
-    const int w = frame_.width, h = frame_.height;
-    const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    if (v == 0) DepthsOfRow(w, xyz, z_below_);
-    std::swap(z_, z_below_);  // z_: row v
-    if (v + 1 < h) DepthsOfRow(w, xyz + 3 * w, z_below_);
-    EdgeMaskOfRow(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
-    std::swap(down_, up_);
+  const float* PointsOfRow(int v) const {
+    return frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * frame_.width;
   }
 
   const Frame& frame_;
@@ -168,8 +167,12 @@ class IntegralRows {
   MomentCell* moments_;
   SideCell* sides_;
   std::uint8_t *masks_, *down_, *up_;
-  float *z_, *z_below_;  // the depths of pixel rows v and v + 1
-  double* points4_;      // PointRow's output for the row being integrated
+  // The depths of pixel rows r - 1 and r while the mask of row r - 1 is
+  // formed: the edge mask of a pixel row is 1 at both pixels of every
+  // 4-neighbour pair across a depth discontinuity (up_ holds row r - 2's
+  // down jumps).
+  float *z_, *z_below_;
+  double* points4_;  // PointRow's output for the next row to integrate
   int built_ = 0;
 };
 
