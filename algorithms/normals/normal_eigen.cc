@@ -1,6 +1,7 @@
 // The eigenvector pass of EstimateOrganizedNormals (normal_rows.h): one
 // row's normals and curvatures from its window covariances.
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "algorithms/core/simd_clones.h"
@@ -82,6 +83,13 @@ SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float*
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,
                               const float* xyz, float* scratch, float* out_xyz,
                               float* out_curvature) {
+  // The output rows are beyond the L2 (a frame-sized array, last written a
+  // frame ago): asking for them before RowNormals hides their write-allocate
+  // misses, which stalled InterleaveRow's stores.
+  const char* out = reinterpret_cast<const char*>(out_xyz);
+  for (std::size_t k = 0; k < 3 * sizeof(float) * w; k += 64) __builtin_prefetch(out + k, 1, 3);
+  const char* curv = reinterpret_cast<const char*>(out_curvature);
+  for (std::size_t k = 0; k < sizeof(float) * w; k += 64) __builtin_prefetch(curv + k, 1, 3);
   RowNormals(w, cov, cov + 4 * w, has_window, xyz, scratch, scratch + w, scratch + 2 * w,
              out_curvature);
   InterleaveRow(w, scratch, scratch + w, scratch + 2 * w, out_xyz);

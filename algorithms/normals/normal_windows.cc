@@ -53,11 +53,14 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
                                      const MomentCell* __restrict above,
                                      MomentCell* __restrict cur,
                                      const SideCell* __restrict side_above,
-                                     SideCell* __restrict side_cur) {
+                                     SideCell* __restrict side_cur, const float* next_xyz) {
   cur[0] = MomentCell{}, side_cur[0] = SideCell{};
   Double4 r_lo = {}, r_hi = {};
   SideVector r_side = {};
   for (int u = 0; u < w; ++u) {
+    // The points PointRow reads next (w xyz, stride 3), one 48-byte step per
+    // 4 pixels (every cache line at least once).
+    if ((u & 3) == 0) __builtin_prefetch(next_xyz + 3 * u, 0, 3);
     Double4 q;
     std::memcpy(&q, points4 + 4 * u, sizeof(q));
     r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
@@ -140,7 +143,8 @@ class IntegralRows {
       const int r = built_ + 1;  // from pixel row r - 1
       if (r == 1) PointRow(w, PointsOfRow(0), points4_, z_below_);
       std::swap(z_, z_below_);  // z_: row r - 1; points4_ holds row r - 1
-      BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r));
+      BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r),
+                       PointsOfRow(std::min(r, h - 1)));
       if (r < h) PointRow(w, PointsOfRow(r), points4_, z_below_);
       EdgeMaskOfRow(w, z_, r < h ? z_below_ : nullptr, factor_, up_, down_, Mask(r - 1));
       std::swap(down_, up_);
