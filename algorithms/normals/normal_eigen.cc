@@ -83,9 +83,10 @@ SG_SIMD_CLONES void InterleaveRow(int w, const float* __restrict x, const float*
 void RowNormalsFromCovariance(int w, const float* cov, const float* has_window,
                               const float* xyz, float* scratch, float* out_xyz,
                               float* out_curvature) {
-  // The output rows are beyond the L2 (a frame-sized array, last written a
+  // The output rows are beyond the L2 (frame-sized arrays, last written a
   // frame ago): asking for them before RowNormals hides their write-allocate
-  // misses, which stalled InterleaveRow's stores.
+  // misses (session 9: InterleaveRow's stores waited on them, 6-7 % of the
+  // stage's perf samples, 2 % after).
   const char* out = reinterpret_cast<const char*>(out_xyz);
   for (std::size_t k = 0; k < 3 * sizeof(float) * w; k += 64) __builtin_prefetch(out + k, 1, 3);
   const char* curv = reinterpret_cast<const char*>(out_curvature);

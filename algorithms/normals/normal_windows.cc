@@ -49,6 +49,11 @@ typedef float Float2 __attribute__((vector_size(8)));
 // the product {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first
 // moments' bits are those of adding x itself), the high ones
 // {x, x, x, y} * {x, y, z, y}, the side cell's {z, 1} * {z, 1} (or zeros).
+// `next_xyz`: the points row PointRow reads right after (w xyz), asked for
+// from memory in this loop's shadow (session 9: the frame is beyond the
+// L2, and PointRow's strided loads of the rows' first touch were ~45 % of
+// its samples; the prefetches spread over this scalar loop cost less than
+// a burst of them before it).
 SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
                                      const MomentCell* __restrict above,
                                      MomentCell* __restrict cur,
@@ -58,8 +63,7 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
   Double4 r_lo = {}, r_hi = {};
   SideVector r_side = {};
   for (int u = 0; u < w; ++u) {
-    // The points PointRow reads next (w xyz, stride 3), one 48-byte step per
-    // 4 pixels (every cache line at least once).
+    // One 48-byte step per 4 pixels: every cache line at least once.
     if ((u & 3) == 0) __builtin_prefetch(next_xyz + 3 * u, 0, 3);
     Double4 q;
     std::memcpy(&q, points4 + 4 * u, sizeof(q));
