@@ -266,6 +266,39 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
   }
 }
 
+// Frames of 1-7 rows (shorter than the integral ring): the points and depths
+// of a row are read one row ahead of its integral row (the edge mask of a
+// row needs the next row's depths), so the first and last rows are their own
+// cases.
+TEST(NormalWindowsTest, EqualsThePlainReferenceOnShortCrops) {
+  synth::TestSceneOptions scene;
+  scene.width = 160, scene.height = 120;
+  scene.intrinsics = {131.25f, 131.25f, 79.5f, 59.5f};
+  scene.sensor_model = synth::SensorModelOptions();
+  scene.seed = 7;
+  const Frame full = synth::MakeSmallBoxOnBox(scene);
+  NormalOptions wide;
+  wide.min_half_window_px = 1, wide.max_half_window_px = 9;
+  wide.support_radius_m = 0.03f;
+  // Crops across the boxes' edges (a depth jump between the last two rows
+  // is one of the cases).
+  for (const int top : {10, 30, 50, 70, 90, 110}) {
+    for (const int crop_h : {1, 2, 3, 7}) {
+      Frame crop;
+      crop.width = full.width, crop.height = crop_h, crop.intrinsics = full.intrinsics;
+      const std::size_t first = static_cast<std::size_t>(top) * full.width;
+      const std::size_t n = static_cast<std::size_t>(crop_h) * full.width;
+      crop.points.assign(full.points.begin() + first, full.points.begin() + first + n);
+      crop.colors.assign(full.colors.begin() + first, full.colors.begin() + first + n);
+      for (const NormalOptions& o : {NormalOptions{}, wide}) {
+        NormalImage ours;
+        ASSERT_TRUE(EstimateOrganizedNormals(crop, o, &ours).ok()) << top << " " << crop_h;
+        ExpectSameBits(ours, PlainNormals(crop, o));
+      }
+    }
+  }
+}
+
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnARealFrame) {
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
