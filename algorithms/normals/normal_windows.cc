@@ -62,9 +62,7 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
   cur[0] = MomentCell{}, side_cur[0] = SideCell{};
   Double4 r_lo = {}, r_hi = {};
   SideVector r_side = {};
-  for (int u = 0; u < w; ++u) {
-    // One 48-byte step per 4 pixels: every cache line at least once.
-    if ((u & 3) == 0) __builtin_prefetch(next_xyz + 3 * u, 0, 3);
+  const auto step = [&](int u) __attribute__((always_inline)) {
     Double4 q;
     std::memcpy(&q, points4 + 4 * u, sizeof(q));
     r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
@@ -73,7 +71,15 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
     cur[u + 1].lo = r_lo + above[u + 1].lo;
     cur[u + 1].hi = r_hi + above[u + 1].hi;
     side_cur[u + 1].v = r_side + side_above[u + 1].v;
+  };
+  // One 48-byte step of next_xyz per 4 pixels: every cache line at least once.
+  int u = 0;
+  for (; u + 4 <= w; u += 4) {
+    __builtin_prefetch(next_xyz + 3 * u, 0, 3);
+    step(u), step(u + 1), step(u + 2), step(u + 3);
   }
+  if (u < w) __builtin_prefetch(next_xyz + 3 * u, 0, 3);
+  for (; u < w; ++u) step(u);
 }
 
 // The points of a pixel row for BuildIntegralRow and its depths for the
