@@ -42,6 +42,7 @@ struct alignas(16) SideCell {
 };
 typedef float Float4 __attribute__((vector_size(16)));
 typedef float Float2 __attribute__((vector_size(8)));
+typedef float Float8 __attribute__((vector_size(32)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 (PointRow's {x, y, z, 1} per pixel, zeros where invalid)
@@ -281,22 +282,25 @@ __attribute__((always_inline)) inline void Window(const RunWindows& r, int u, in
   std::memcpy(&a, r.top + u0, sizeof(a)), std::memcpy(&b, r.top + u1, sizeof(b));
   std::memcpy(&c, r.bottom + u0, sizeof(c)), std::memcpy(&d, r.bottom + u1, sizeof(d));
   const Double8 m = ((d - b) - c) + a;
-  const double m_zz = side[0];
-  // The covariance (double for the subtraction, the result float), lane by
-  // lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ, YY and
-  // YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y; y*z, z*z).
+  // The covariance (double for the subtraction, the result float), all six
+  // entries in one 8-wide vector (lanes 6, 7 unused): the moments over N,
+  // {mx, my, mz, YZ/N, XX/N, XY/N, XZ/N, YY/N} and ZZ/N, then XX, XY, XZ,
+  // YY, YZ, ZZ over N minus the products of the means (x*x, x*y, x*z, y*y,
+  // y*z, z*z), lane by lane as scalar code would. (Session 9: one 8-wide
+  // multiply, subtract and conversion in the AVX-512 clone instead of a
+  // 4-wide and a 2-wide one each: WindowSums 33 -> 26 % of the stage's perf
+  // samples; the AVX2 clone, which splits them, +0.3 M instructions a frame.)
   const double inv = r.inv_count[n];  // = 1.0 / n
-  const Double4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3) * inv;
-  const Double4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7) * inv;
-  const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
-                              __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
-  const Double2 c2 = Double2{lo[3], m_zz * inv} -
-                     __builtin_shufflevector(lo, lo, 1, 2) * __builtin_shufflevector(lo, lo, 2, 2);
+  const Double8 mean = m * inv;
+  const Double8 second = __builtin_shufflevector(mean, Double8{side[0] * inv}, 4, 5, 6, 7, 3, 8,
+                                                 8, 8);
+  const Double8 k = second - __builtin_shufflevector(mean, mean, 0, 0, 0, 1, 1, 2, 0, 0) *
+                                 __builtin_shufflevector(mean, mean, 0, 1, 2, 1, 2, 2, 0, 0);
   // Each lane rounded to float as a scalar conversion would.
-  const Float4 abcd = __builtin_convertvector(c1, Float4);
-  const Float2 ef = __builtin_convertvector(c2, Float2);
-  std::memcpy(r.cov_abcd + 4 * u, &abcd, sizeof(abcd));
-  std::memcpy(r.cov_ef + 2 * u, &ef, sizeof(ef));
+  const Float8 cov = __builtin_convertvector(k, Float8);
+  std::memcpy(r.cov_abcd + 4 * u, &cov, 4 * sizeof(float));
+  std::memcpy(r.cov_ef + 2 * u, reinterpret_cast<const char*>(&cov) + 4 * sizeof(float),
+              2 * sizeof(float));
   r.has[u] = 1.0f;
 }
 
