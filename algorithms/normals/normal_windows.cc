@@ -30,7 +30,6 @@ namespace {
 // clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
 typedef double Double8 __attribute__((vector_size(64)));
 typedef double Double4 __attribute__((vector_size(32)));
-typedef double Double2 __attribute__((vector_size(16), aligned(8)));
 struct alignas(64) MomentCell {
   Double4 lo;  // X, Y, Z, YZ
   Double4 hi;  // XX, XY, XZ, YY
@@ -40,8 +39,6 @@ typedef double SideVector __attribute__((vector_size(16)));
 struct alignas(16) SideCell {
   SideVector v;  // ZZ, N
 };
-typedef float Float4 __attribute__((vector_size(16)));
-typedef float Float2 __attribute__((vector_size(8)));
 typedef float Float8 __attribute__((vector_size(32)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
@@ -112,9 +109,10 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
 // full 22 MB integral image of nine double channels. The edge mask of a
 // pixel row is formed right after its integral row, from the depths
 // PointRow wrote for it and for the next row (its jumps need both), so the
-// points are read once per frame; the masks of the last 2 * max_half + 1 pixel rows are kept in a
-// ring of their own (no frame-sized mask), which covers the rows
-// v - max_half .. v + max_half that output row v's edge distances need.
+// points are read once per frame; the masks of the last 2 * max_half + 1
+// pixel rows are kept in a ring of their own (no frame-sized mask), which
+// covers the rows v - max_half .. v + max_half that output row v's edge
+// distances need.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, float depth_change_factor, int max_half)
