@@ -30,7 +30,6 @@ namespace {
 // clone, 48 -> 78 instructions per pixel of BuildIntegralRow.)
 typedef double Double8 __attribute__((vector_size(64)));
 typedef double Double4 __attribute__((vector_size(32)));
-typedef double Double2 __attribute__((vector_size(16), aligned(8)));
 struct alignas(64) MomentCell {
   Double4 lo;  // X, Y, Z, YZ
   Double4 hi;  // XX, XY, XZ, YY
@@ -40,8 +39,7 @@ typedef double SideVector __attribute__((vector_size(16)));
 struct alignas(16) SideCell {
   SideVector v;  // ZZ, N
 };
-typedef float Float4 __attribute__((vector_size(16)));
-typedef float Float2 __attribute__((vector_size(8)));
+typedef float Float8 __attribute__((vector_size(32)));
 
 // Integral row r (sums over pixel rows < r, columns < c at index c) from
 // pixel row r - 1 (PointRow's {x, y, z, 1} per pixel, zeros where invalid)
@@ -49,15 +47,20 @@ typedef float Float2 __attribute__((vector_size(8)));
 // the product {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first
 // moments' bits are those of adding x itself), the high ones
 // {x, x, x, y} * {x, y, z, y}, the side cell's {z, 1} * {z, 1} (or zeros).
+// `next_xyz`: the points row PointRow reads right after (w xyz), asked for
+// from memory in this loop's shadow (session 9: the frame is beyond the
+// L2, and PointRow's strided loads of the rows' first touch were ~45 % of
+// its samples; the prefetches spread over this scalar loop cost less than
+// a burst of them before it).
 SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
                                      const MomentCell* __restrict above,
                                      MomentCell* __restrict cur,
                                      const SideCell* __restrict side_above,
-                                     SideCell* __restrict side_cur) {
+                                     SideCell* __restrict side_cur, const float* next_xyz) {
   cur[0] = MomentCell{}, side_cur[0] = SideCell{};
   Double4 r_lo = {}, r_hi = {};
   SideVector r_side = {};
-  for (int u = 0; u < w; ++u) {
+  const auto step = [&](int u) __attribute__((always_inline)) {
     Double4 q;
     std::memcpy(&q, points4 + 4 * u, sizeof(q));
     r_lo += __builtin_shufflevector(q, q, 3, 3, 3, 1) * __builtin_shufflevector(q, q, 0, 1, 2, 2);
@@ -66,16 +69,28 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
     cur[u + 1].lo = r_lo + above[u + 1].lo;
     cur[u + 1].hi = r_hi + above[u + 1].hi;
     side_cur[u + 1].v = r_side + side_above[u + 1].v;
+  };
+  // One 48-byte step of next_xyz per 4 pixels: every cache line at least once.
+  int u = 0;
+  for (; u + 4 <= w; u += 4) {
+    __builtin_prefetch(next_xyz + 3 * u, 0, 3);
+    step(u), step(u + 1), step(u + 2), step(u + 3);
   }
+  if (u < w) __builtin_prefetch(next_xyz + 3 * u, 0, 3);
+  for (; u < w; ++u) step(u);
 }
 
-// The points of a pixel row for BuildIntegralRow, in a pass vectorised
-// across pixels: {x, y, z, 1} in double for a valid point, zeros for an
-// invalid one (one non-finite x or y would poison every later sum of the
-// integral; Frame::IsValidPoint without the short-circuit). (Session 8:
-// inside BuildIntegralRow's scalar loop, the checks and conversions were
-// half of its instructions.)
-SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4) {
+// The points of a pixel row for BuildIntegralRow and its depths for the
+// edge mask, in one pass vectorised across pixels (the row's first touch):
+// {x, y, z, 1} in double for a valid point, zeros for an invalid one (one
+// non-finite x or y would poison every later sum of the integral;
+// Frame::IsValidPoint without the short-circuit), and z as it is, NaN or
+// not (the jumps compare the raw depths). (Session 8: inside
+// BuildIntegralRow's scalar loop, the checks and conversions were half of
+// its instructions. Session 9: the depths were a pass of their own over the
+// same points, one row ahead of this one.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4,
+                             float* __restrict depths) {
   for (int u = 0; u < w; ++u) {
     const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
     const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
@@ -83,6 +98,7 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
     points4[4 * u + 1] = ok != 0 ? y : 0.0;
     points4[4 * u + 2] = ok != 0 ? z : 0.0;
     points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
+    depths[u] = z;
   }
 }
 
@@ -91,11 +107,12 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
 // full 22 MB integral image of nine double channels. The edge mask of a
-// pixel row is formed right before its integral row (its jumps need that
-// row and the next), so the points are read once per frame while they are
-// in cache; the masks of the last 2 * max_half + 1 pixel rows are kept in a
-// ring of their own (no frame-sized mask), which covers the rows
-// v - max_half .. v + max_half that output row v's edge distances need.
+// pixel row is formed right after its integral row, from the depths
+// PointRow wrote for it and for the next row (its jumps need both), so the
+// points are read once per frame; the masks of the last 2 * max_half + 1
+// pixel rows are kept in a ring of their own (no frame-sized mask), which
+// covers the rows v - max_half .. v + max_half that output row v's edge
+// distances need.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, float depth_change_factor, int max_half)
@@ -126,15 +143,20 @@ class IntegralRows {
   }
 
   // Builds integral rows up to `row` (inclusive, <= height), and the edge
-  // masks of pixel rows up to row - 1.
+  // masks of pixel rows up to row - 1. PointRow runs one pixel row ahead of
+  // the integral (the mask of row r - 1 needs row r's depths), so each
+  // points row is read once.
   void BuildUpTo(int row) {
+    const int w = frame_.width, h = frame_.height;
     for (; built_ < row; ++built_) {
-      const int r = built_ + 1;
-      const std::size_t pixel0 = static_cast<std::size_t>(r - 1) * frame_.width;
-      EdgeMaskRow(r - 1);
-      PointRow(frame_.width, frame_.points[pixel0].data(), points4_);
-      BuildIntegralRow(frame_.width, points4_, MomentRow(r - 1), MomentRow(r),
-                       SideRow(r - 1), SideRow(r));
+      const int r = built_ + 1;  // from pixel row r - 1
+      if (r == 1) PointRow(w, PointsOfRow(0), points4_, z_below_);
+      std::swap(z_, z_below_);  // z_: row r - 1; points4_ holds row r - 1
+      BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r),
+                       PointsOfRow(std::min(r, h - 1)));
+      if (r < h) PointRow(w, PointsOfRow(r), points4_, z_below_);
+      EdgeMaskOfRow(w, z_, r < h ? z_below_ : nullptr, factor_, up_, down_, Mask(r - 1));
+      std::swap(down_, up_);
     }
   }
   // Integral row r (must be in the ring).
@@ -148,18 +170,8 @@ class IntegralRows {
     return masks_ + static_cast<std::size_t>(v % mask_ring_) * frame_.width;
   }
   std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
-  // The mask of pixel row v: 1 at both pixels of every 4-neighbour pair
-  // across a depth discontinuity (any of the pixel's four pairs jumps).
-  // Rows must come in order (up_ holds row v - 1's down jumps, z_below_
-  // row v's depths).
-  void EdgeMaskRow(int v) {
-    const int w = frame_.width, h = frame_.height;
-    const float* xyz = frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    if (v == 0) DepthsOfRow(w, xyz, z_below_);
-    std::swap(z_, z_below_);  // z_: row v
-    if (v + 1 < h) DepthsOfRow(w, xyz + 3 * w, z_below_);
-    EdgeMaskOfRow(w, z_, v + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(v));
-    std::swap(down_, up_);
+  const float* PointsOfRow(int v) const {
+    return frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * frame_.width;
   }
 
   const Frame& frame_;
@@ -168,8 +180,12 @@ class IntegralRows {
   MomentCell* moments_;
   SideCell* sides_;
   std::uint8_t *masks_, *down_, *up_;
-  float *z_, *z_below_;  // the depths of pixel rows v and v + 1
-  double* points4_;      // PointRow's output for the row being integrated
+  // The depths of pixel rows r - 1 and r while the mask of row r - 1 is
+  // formed: the edge mask of a pixel row is 1 at both pixels of every
+  // 4-neighbour pair across a depth discontinuity (up_ holds row r - 2's
+  // down jumps).
+  float *z_, *z_below_;
+  double* points4_;  // PointRow's output for the next row to integrate
   int built_ = 0;
 };
 
@@ -264,22 +280,25 @@ __attribute__((always_inline)) inline void Window(const RunWindows& r, int u, in
   std::memcpy(&a, r.top + u0, sizeof(a)), std::memcpy(&b, r.top + u1, sizeof(b));
   std::memcpy(&c, r.bottom + u0, sizeof(c)), std::memcpy(&d, r.bottom + u1, sizeof(d));
   const Double8 m = ((d - b) - c) + a;
-  const double m_zz = side[0];
-  // The covariance (double for the subtraction, the result float), lane by
-  // lane: {mx, my, mz, YZ/N | XX/N, XY/N, XZ/N, YY/N}; XX, XY, XZ, YY and
-  // YZ, ZZ minus the products of the means (x*x, x*y, x*z, y*y; y*z, z*z).
+  // The covariance (double for the subtraction, the result float), all six
+  // entries in one 8-wide vector (lanes 6, 7 unused): the moments over N,
+  // {mx, my, mz, YZ/N, XX/N, XY/N, XZ/N, YY/N} and ZZ/N, then XX, XY, XZ,
+  // YY, YZ, ZZ over N minus the products of the means (x*x, x*y, x*z, y*y,
+  // y*z, z*z), lane by lane as scalar code would. (Session 9: one 8-wide
+  // multiply, subtract and conversion in the AVX-512 clone instead of a
+  // 4-wide and a 2-wide one each: WindowSums 33 -> 26 % of the stage's perf
+  // samples; the AVX2 clone, which splits them, +0.3 M instructions a frame.)
   const double inv = r.inv_count[n];  // = 1.0 / n
-  const Double4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3) * inv;
-  const Double4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7) * inv;
-  const Double4 c1 = hi - __builtin_shufflevector(lo, lo, 0, 0, 0, 1) *
-                              __builtin_shufflevector(lo, lo, 0, 1, 2, 1);
-  const Double2 c2 = Double2{lo[3], m_zz * inv} -
-                     __builtin_shufflevector(lo, lo, 1, 2) * __builtin_shufflevector(lo, lo, 2, 2);
+  const Double8 mean = m * inv;
+  const Double8 second = __builtin_shufflevector(mean, Double8{side[0] * inv}, 4, 5, 6, 7, 3, 8,
+                                                 8, 8);
+  const Double8 k = second - __builtin_shufflevector(mean, mean, 0, 0, 0, 1, 1, 2, 0, 0) *
+                                 __builtin_shufflevector(mean, mean, 0, 1, 2, 1, 2, 2, 0, 0);
   // Each lane rounded to float as a scalar conversion would.
-  const Float4 abcd = __builtin_convertvector(c1, Float4);
-  const Float2 ef = __builtin_convertvector(c2, Float2);
-  std::memcpy(r.cov_abcd + 4 * u, &abcd, sizeof(abcd));
-  std::memcpy(r.cov_ef + 2 * u, &ef, sizeof(ef));
+  const Float8 cov = __builtin_convertvector(k, Float8);
+  std::memcpy(r.cov_abcd + 4 * u, &cov, 4 * sizeof(float));
+  std::memcpy(r.cov_ef + 2 * u, reinterpret_cast<const char*>(&cov) + 4 * sizeof(float),
+              2 * sizeof(float));
   r.has[u] = 1.0f;
 }
 
