@@ -80,17 +80,13 @@ SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
   for (; u < w; ++u) step(u);
 }
 
-// The points of a pixel row for BuildIntegralRow and its depths for the
-// edge mask, in one pass vectorised across pixels (the row's first touch):
+// The points of a pixel row for BuildIntegralRow, vectorised across pixels:
 // {x, y, z, 1} in double for a valid point, zeros for an invalid one (one
 // non-finite x or y would poison every later sum of the integral;
-// Frame::IsValidPoint without the short-circuit), and z as it is, NaN or
-// not (the jumps compare the raw depths). (Session 8: inside
+// Frame::IsValidPoint without the short-circuit). (Session 8: inside
 // BuildIntegralRow's scalar loop, the checks and conversions were half of
-// its instructions. Session 9: the depths were a pass of their own over the
-// same points, one row ahead of this one.)
-SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4,
-                             float* __restrict depths) {
+// its instructions.)
+SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restrict points4) {
   for (int u = 0; u < w; ++u) {
     const float x = xyz[3 * u], y = xyz[3 * u + 1], z = xyz[3 * u + 2];
     const int ok = int{std::isfinite(x)} & int{std::isfinite(y)} & int{std::isfinite(z)};
@@ -98,21 +94,33 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
     points4[4 * u + 1] = ok != 0 ? y : 0.0;
     points4[4 * u + 2] = ok != 0 ? z : 0.0;
     points4[4 * u + 3] = ok != 0 ? 1.0 : 0.0;
-    depths[u] = z;
   }
+}
+
+// The depths of a pixel row for its edge mask, z as it is, NaN or not (the
+// jumps compare the raw depths). The row's first touch: the masks run
+// max_half rows ahead of the integral rows (IntegralRows), so PointRow
+// reads the same points from cache later. (Session 9 had folded this pass
+// into PointRow while both ran in step.)
+SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restrict depths) {
+  for (int u = 0; u < w; ++u) depths[u] = xyz[3 * u + 2];
 }
 
 // The integral rows (see BuildIntegralRow) kept in a ring of
 // 2 * max_half + 2 rows: the windows of output row v need integral rows
 // v - half and v + half + 1 only, so the ring covers every window of row v
 // once rows up to v + max_half + 1 are built. It stays in cache, unlike a
-// full 22 MB integral image of nine double channels. The edge mask of a
-// pixel row is formed right after its integral row, from the depths
-// PointRow wrote for it and for the next row (its jumps need both), so the
-// points are read once per frame; the masks of the last 2 * max_half + 1
-// pixel rows are kept in a ring of their own (no frame-sized mask), which
-// covers the rows v - max_half .. v + max_half that output row v's edge
-// distances need.
+// full 22 MB integral image of nine double channels. The edge masks of the
+// pixel rows are formed from their depths (DepthRow; a mask's jumps need
+// the depths of its row and the next), and the masks of the last
+// 2 * max_half + 1 pixel rows are kept in a ring of their own (no
+// frame-sized mask), which covers the rows v - max_half .. v + max_half
+// that output row v's edge distances need. The masks run max_half rows
+// ahead of output row v, the integral rows only as far as row v's largest
+// half-size (BuildUpTo): on real frames most half-sizes are 2-3 of 6, so a
+// ring row is read soon after it is written (session 9: the ring, ~0.7 MB,
+// nearly fills a 1 MB L2). The same rows are built in the same order
+// either way, so the bits do not depend on how far ahead they are.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, float depth_change_factor, int max_half)
@@ -142,21 +150,29 @@ class IntegralRows {
     std::fill(sides_, sides_ + stride_, SideCell{});
   }
 
-  // Builds integral rows up to `row` (inclusive, <= height), and the edge
-  // masks of pixel rows up to row - 1. PointRow runs one pixel row ahead of
-  // the integral (the mask of row r - 1 needs row r's depths), so each
-  // points row is read once.
+  // Builds the edge masks of pixel rows up to `row` (inclusive, < height).
+  void BuildMasksUpTo(int row) {
+    const int w = frame_.width, h = frame_.height;
+    for (; masks_built_ <= row; ++masks_built_) {
+      const int m = masks_built_;
+      if (m == 0) DepthRow(w, PointsOfRow(0), z_below_);
+      std::swap(z_, z_below_);  // z_: row m
+      if (m + 1 < h) DepthRow(w, PointsOfRow(m + 1), z_below_);
+      EdgeMaskOfRow(w, z_, m + 1 < h ? z_below_ : nullptr, factor_, up_, down_, Mask(m));
+      std::swap(down_, up_);
+    }
+  }
+  // Builds integral rows up to `row` (inclusive, <= height). PointRow runs
+  // one pixel row ahead of the integral, and each integral row asks for the
+  // points row DepthRow reads next (its first touch).
   void BuildUpTo(int row) {
     const int w = frame_.width, h = frame_.height;
     for (; built_ < row; ++built_) {
       const int r = built_ + 1;  // from pixel row r - 1
-      if (r == 1) PointRow(w, PointsOfRow(0), points4_, z_below_);
-      std::swap(z_, z_below_);  // z_: row r - 1; points4_ holds row r - 1
+      if (r == 1) PointRow(w, PointsOfRow(0), points4_);
       BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r),
-                       PointsOfRow(std::min(r, h - 1)));
-      if (r < h) PointRow(w, PointsOfRow(r), points4_, z_below_);
-      EdgeMaskOfRow(w, z_, r < h ? z_below_ : nullptr, factor_, up_, down_, Mask(r - 1));
-      std::swap(down_, up_);
+                       PointsOfRow(std::min(masks_built_ + 1, h - 1)));
+      if (r < h) PointRow(w, PointsOfRow(r), points4_);
     }
   }
   // Integral row r (must be in the ring).
@@ -180,17 +196,19 @@ class IntegralRows {
   MomentCell* moments_;
   SideCell* sides_;
   std::uint8_t *masks_, *down_, *up_;
-  // The depths of pixel rows r - 1 and r while the mask of row r - 1 is
+  // The depths of pixel rows m and m + 1 while the mask of row m is
   // formed: the edge mask of a pixel row is 1 at both pixels of every
-  // 4-neighbour pair across a depth discontinuity (up_ holds row r - 2's
+  // 4-neighbour pair across a depth discontinuity (up_ holds row m - 1's
   // down jumps).
   float *z_, *z_below_;
   double* points4_;  // PointRow's output for the next row to integrate
-  int built_ = 0;
+  int built_ = 0;        // integral rows 0 .. built_ are built
+  int masks_built_ = 0;  // the masks of pixel rows < masks_built_ are built
 };
 
-// Everything one output row v needs: for each half-size h the integral rows
-// bounding the window rows [max(0, v - h), min(height - 1, v + h)].
+// Everything one output row v needs: for each half-size h up to the row's
+// largest the integral rows bounding the window rows
+// [max(0, v - h), min(height - 1, v + h)].
 struct RowWindows {
   int width = 0;
   int min_half = 1, max_half = 1;
@@ -250,6 +268,14 @@ SG_SIMD_CLONES void RowHalfSizes(int w, const float* __restrict xyz, float radiu
     const float q = std::min(std::max(std::max(radius_px_at_1m / z, noise_half) + 0.5f, lo), hi);
     half[u] = valid != 0 ? static_cast<std::int32_t>(q) : 0;
   }
+}
+
+// The largest half-size of a row after LimitHalvesByEdges, at least 0:
+// how far below the row its windows read the integral rows.
+SG_SIMD_CLONES int LargestHalf(int w, const std::int32_t* __restrict half) {
+  std::int32_t largest = 0;
+  for (int u = 0; u < w; ++u) largest = std::max(largest, half[u]);
+  return largest;
 }
 
 // The integral rows of one run of pixels with the same half-size, and
@@ -372,12 +398,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
   for (int n = 1; n <= max_count; ++n) inv_count[n] = 1.0 / n;
   g.inv_count = inv_count.data();
   for (int v = 0; v < h; ++v) {
-    integral.BuildUpTo(std::min(h, v + g.max_half + 1));
-    for (int half = 0; half <= g.max_half; ++half) {
-      const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
-      g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
-      g.side_top[half] = integral.SideRow(v0), g.side_bottom[half] = integral.SideRow(v1 + 1);
-    }
+    integral.BuildMasksUpTo(std::min(h - 1, v + g.max_half));
     const std::uint8_t* mask_rows[2 * kMaxHalfWindowPx + 1];
     for (int k = 0; k <= 2 * g.max_half; ++k) {
       const int r = v - g.max_half + k;
@@ -386,11 +407,21 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
     const std::size_t row = static_cast<std::size_t>(v) * w;
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     const float* xyz = frame.points[row].data();
-    RowHalfSizes(w, xyz, g.radius_px_at_1m, g.noise_px2_per_m, g.min_half, g.max_half,
-                 scratch.half.data());
+    std::int32_t* halves = scratch.half.data();
+    RowHalfSizes(w, xyz, g.radius_px_at_1m, g.noise_px2_per_m, g.min_half, g.max_half, halves);
     std::uint8_t* dist = scratch.edge_distance.data();
     EdgeDistances(w, g.max_half, mask_rows, dist + w, dist);
-    LimitHalvesByEdges(w, g.min_half, dist, scratch.half.data());
+    LimitHalvesByEdges(w, g.min_half, dist, halves);
+    // Integral rows just in time: up to v + (the row's largest half) + 1.
+    // The ring still holds row v - max_half (rows beyond v + max_half + 1
+    // are never built), and the windows of larger halves are not read.
+    const int row_half = LargestHalf(w, halves);
+    integral.BuildUpTo(std::min(h, v + row_half + 1));
+    for (int half = 0; half <= row_half; ++half) {
+      const int v0 = std::max(0, v - half), v1 = std::min(h - 1, v + half);
+      g.top[half] = integral.MomentRow(v0), g.bottom[half] = integral.MomentRow(v1 + 1);
+      g.side_top[half] = integral.SideRow(v0), g.side_bottom[half] = integral.SideRow(v1 + 1);
+    }
     WindowSums(g, row, &scratch, fill->Waiting());
     RowNormalsFromCovariance(w, scratch.cov.data(), scratch.has_window.data(), xyz,
                              scratch.normal.data(), out->normals[row].data(),

@@ -299,6 +299,37 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnShortCrops) {
   }
 }
 
+// Half-sizes that grow and shrink from row to row: the integral rows are
+// built only as far as each row's largest half-size while the edge masks
+// run max_half rows ahead, so a row whose windows are smaller than the next
+// rows', rows with no valid point (largest half 0) and the ring's wrap
+// with the integral lagging are each cases. The depth ramps by 1.5 % a row
+// (below max_depth_change_factor), nearest at row 60.
+TEST(NormalWindowsTest, EqualsThePlainReferenceWhereHalfSizesVaryByRow) {
+  Frame frame;
+  frame.width = 96, frame.height = 121;
+  frame.intrinsics = {262.5f, 262.5f, 47.5f, 60.0f};
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const float z = 0.2f * std::pow(1.015f, static_cast<float>(std::abs(v - 60))) *
+                      (1.0f + 0.001f * static_cast<float>(u));
+      const bool hole = v == 20 || v == 21 || v == 95 || (v == 40 && u > 10);
+      frame.points.emplace_back(hole ? kNaN : (u - 47.5f) * z / 262.5f,
+                                hole ? kNaN : (v - 60.0f) * z / 262.5f, hole ? kNaN : z);
+      frame.colors.push_back({128, 128, 128});
+    }
+  }
+  NormalOptions wide;
+  wide.min_half_window_px = 1, wide.max_half_window_px = 9;
+  wide.support_radius_m = 0.01f;
+  for (const NormalOptions& o : {NormalOptions{}, wide}) {
+    NormalImage ours;
+    ASSERT_TRUE(EstimateOrganizedNormals(frame, o, &ours).ok());
+    EXPECT_GT(ours.CountValid(), frame.size() / 2);
+    ExpectSameBits(ours, PlainNormals(frame, o));
+  }
+}
+
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnARealFrame) {
   SG_REQUIRE_SHARED_DATA(data);
   Frame frame;
