@@ -117,10 +117,13 @@ SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restri
 // frame-sized mask), which covers the rows v - max_half .. v + max_half
 // that output row v's edge distances need. The masks run max_half rows
 // ahead of output row v, the integral rows only as far as row v's largest
-// half-size (BuildUpTo): on real frames most half-sizes are 2-3 of 6, so a
-// ring row is read soon after it is written (session 9: the ring, ~0.7 MB,
-// nearly fills a 1 MB L2). The same rows are built in the same order
-// either way, so the bits do not depend on how far ahead they are.
+// half-size (BuildUpTo), and the ring's slots are handed out last freed,
+// first taken (ReleaseBelow): on real frames most half-sizes are 2-3 of 6,
+// so ~max_half + 5 slots are live instead of all 14 cycling (session 9:
+// the ring, ~0.7 MB, nearly fills a 1 MB L2; building just in time alone,
+// with slot r % ring, moved the misses from the reads to the writes). The
+// same rows are built in the same order either way, so the bits do not
+// depend on how far ahead they are or where they are kept.
 class IntegralRows {
  public:
   IntegralRows(const Frame& frame, float depth_change_factor, int max_half)
@@ -146,8 +149,25 @@ class IntegralRows {
     thread_local std::vector<double> points4;
     points4.resize(4 * w);
     points4_ = points4.data();
-    std::fill(moments_, moments_ + stride_, MomentCell{});  // integral row 0
-    std::fill(sides_, sides_ + stride_, SideCell{});
+    // Every slot free, the lowest on top; then integral row 0 (zeros).
+    thread_local std::vector<int> slot_of_row, free_slots;
+    slot_of_row.resize(frame.height + 1);
+    free_slots.resize(ring_);
+    for (int k = 0; k < ring_; ++k) free_slots[k] = ring_ - 1 - k;
+    slot_of_row_ = slot_of_row.data(), free_slots_ = free_slots.data(), free_count_ = ring_;
+    slot_of_row_[0] = free_slots_[--free_count_];
+    std::fill(MomentRow(0), MomentRow(0) + stride_, MomentCell{});
+    std::fill(SideRow(0), SideRow(0) + stride_, SideCell{});
+  }
+
+  // Integral rows below `row` are read no more: their slots are reused
+  // first (last freed, first taken), so a frame whose half-sizes stay
+  // small touches only the few slots its live rows need, not the whole
+  // ring.
+  void ReleaseBelow(int row) {
+    for (; released_ < std::min(row, built_); ++released_) {
+      free_slots_[free_count_++] = slot_of_row_[released_];
+    }
   }
 
   // Builds the edge masks of pixel rows up to `row` (inclusive, < height).
@@ -170,6 +190,7 @@ class IntegralRows {
     for (; built_ < row; ++built_) {
       const int r = built_ + 1;  // from pixel row r - 1
       if (r == 1) PointRow(w, PointsOfRow(0), points4_);
+      slot_of_row_[r] = free_slots_[--free_count_];
       BuildIntegralRow(w, points4_, MomentRow(r - 1), MomentRow(r), SideRow(r - 1), SideRow(r),
                        PointsOfRow(std::min(masks_built_ + 1, h - 1)));
       if (r < h) PointRow(w, PointsOfRow(r), points4_);
@@ -185,7 +206,7 @@ class IntegralRows {
   std::uint8_t* Mask(int v) const {
     return masks_ + static_cast<std::size_t>(v % mask_ring_) * frame_.width;
   }
-  std::size_t Offset(int r) const { return static_cast<std::size_t>(r % ring_) * stride_; }
+  std::size_t Offset(int r) const { return static_cast<std::size_t>(slot_of_row_[r]) * stride_; }
   const float* PointsOfRow(int v) const {
     return frame_.points.data()->data() + 3 * static_cast<std::size_t>(v) * frame_.width;
   }
@@ -202,7 +223,11 @@ class IntegralRows {
   // down jumps).
   float *z_, *z_below_;
   double* points4_;  // PointRow's output for the next row to integrate
+  // The ring's slot of each integral row, and a stack of the free slots.
+  int *slot_of_row_, *free_slots_;
+  int free_count_;
   int built_ = 0;        // integral rows 0 .. built_ are built
+  int released_ = 0;     // integral rows < released_ are free
   int masks_built_ = 0;  // the masks of pixel rows < masks_built_ are built
 };
 
@@ -398,6 +423,7 @@ void EstimateRowNormals(const Frame& frame, const NormalOptions& options, Normal
   for (int n = 1; n <= max_count; ++n) inv_count[n] = 1.0 / n;
   g.inv_count = inv_count.data();
   for (int v = 0; v < h; ++v) {
+    integral.ReleaseBelow(v - g.max_half);
     integral.BuildMasksUpTo(std::min(h - 1, v + g.max_half));
     const std::uint8_t* mask_rows[2 * kMaxHalfWindowPx + 1];
     for (int k = 0; k <= 2 * g.max_half; ++k) {
