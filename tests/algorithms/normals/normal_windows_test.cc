@@ -231,19 +231,30 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnANoisyGeneratedFrame) {
   ExpectSameBits(ours, PlainNormals(frame, adaptive));
 }
 
-// Frames narrower than a window (both column clamps of one window, a one-
-// pixel-wide mask row), windows clipped by a row's ends on either side, and
-// an odd number of rows.
-TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
+// A noisy 160x120 box on a box (the crop tests' source frame) and the wide
+// options they run beside the defaults (half-sizes 1-9).
+Frame NoisyBoxOnBox(std::uint64_t seed) {
   synth::TestSceneOptions scene;
   scene.width = 160, scene.height = 120;
   scene.intrinsics = {131.25f, 131.25f, 79.5f, 59.5f};
   scene.sensor_model = synth::SensorModelOptions();
-  scene.seed = 5;
-  const Frame full = synth::MakeSmallBoxOnBox(scene);
+  scene.seed = seed;
+  return synth::MakeSmallBoxOnBox(scene);
+}
+
+NormalOptions WideCropOptions() {
   NormalOptions wide;
   wide.min_half_window_px = 1, wide.max_half_window_px = 9;
   wide.support_radius_m = 0.03f;
+  return wide;
+}
+
+// Frames narrower than a window (both column clamps of one window, a one-
+// pixel-wide mask row), windows clipped by a row's ends on either side, and
+// an odd number of rows.
+TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
+  const Frame full = NoisyBoxOnBox(5);
+  const NormalOptions wide = WideCropOptions();
   for (const int crop_w : {1, 2, 5, 12, 23}) {
     Frame crop;
     // An odd height: the last integral row is built alone (rows are built
@@ -271,15 +282,8 @@ TEST(NormalWindowsTest, EqualsThePlainReferenceOnNarrowCrops) {
 // row needs the next row's depths), so the first and last rows are their own
 // cases.
 TEST(NormalWindowsTest, EqualsThePlainReferenceOnShortCrops) {
-  synth::TestSceneOptions scene;
-  scene.width = 160, scene.height = 120;
-  scene.intrinsics = {131.25f, 131.25f, 79.5f, 59.5f};
-  scene.sensor_model = synth::SensorModelOptions();
-  scene.seed = 7;
-  const Frame full = synth::MakeSmallBoxOnBox(scene);
-  NormalOptions wide;
-  wide.min_half_window_px = 1, wide.max_half_window_px = 9;
-  wide.support_radius_m = 0.03f;
+  const Frame full = NoisyBoxOnBox(7);
+  const NormalOptions wide = WideCropOptions();
   // Crops across the boxes' edges (a depth jump between the last two rows
   // is one of the cases).
   for (const int top : {10, 30, 50, 70, 90, 110}) {
