@@ -47,11 +47,11 @@ typedef float Float8 __attribute__((vector_size(32)));
 // the product {1, 1, 1, y} * {x, y, z, z} (x * 1.0 is exact, so the first
 // moments' bits are those of adding x itself), the high ones
 // {x, x, x, y} * {x, y, z, y}, the side cell's {z, 1} * {z, 1} (or zeros).
-// `next_xyz`: the points row PointRow reads right after (w xyz), asked for
-// from memory in this loop's shadow (session 9: the frame is beyond the
-// L2, and PointRow's strided loads of the rows' first touch were ~45 % of
-// its samples; the prefetches spread over this scalar loop cost less than
-// a burst of them before it).
+// `next_xyz`: the next points row to be read for the first time (w xyz;
+// the one DepthRow reads next), asked for from memory in this loop's
+// shadow (session 9: the frame is beyond the L2, and the strided loads of
+// a row's first touch were ~45 % of their pass's samples; prefetches
+// spread over this scalar loop cost less than a burst of them before it).
 SG_SIMD_CLONES void BuildIntegralRow(int w, const double* __restrict points4,
                                      const MomentCell* __restrict above,
                                      MomentCell* __restrict cur,
@@ -100,8 +100,9 @@ SG_SIMD_CLONES void PointRow(int w, const float* __restrict xyz, double* __restr
 // The depths of a pixel row for its edge mask, z as it is, NaN or not (the
 // jumps compare the raw depths). The row's first touch: the masks run
 // max_half rows ahead of the integral rows (IntegralRows), so PointRow
-// reads the same points from cache later. (Session 9 had folded this pass
-// into PointRow while both ran in step.)
+// reads the same points from cache later. (Session 9 first folded this
+// pass into PointRow; once the masks ran ahead, the two could not share
+// a pass.)
 SG_SIMD_CLONES void DepthRow(int w, const float* __restrict xyz, float* __restrict depths) {
   for (int u = 0; u < w; ++u) depths[u] = xyz[3 * u + 2];
 }
